@@ -1,0 +1,55 @@
+# Layers, arrows one way: deck -> model <- fem <- (solve, report); app drives them.
+add_library(imra_core
+  deck/source_location.cpp
+  deck/diagnostics.cpp
+  deck/card_image.cpp
+  deck/field_value.cpp
+  deck/units.cpp
+  deck/card_registry.cpp
+  deck/card_docs.cpp
+  deck/deck_reader.cpp
+  deck/content_hash.cpp
+  deck/deck_checker.cpp
+  deck/model_builder.cpp
+  model/blade_properties.cpp
+  model/rotor_model.cpp
+  model/nondimensional_groups.cpp
+  fem/gauss_quadrature.cpp
+  fem/shape_functions.cpp
+  fem/blade_mesh.cpp
+  fem/centrifugal_tension.cpp
+  fem/beam_element.cpp
+  fem/assembly.cpp
+  fem/rotating_modes.cpp
+  fem/mode_classification.cpp
+  fem/fan_plot.cpp
+  solve/frequency_tuning.cpp
+  report/atomic_file.cpp
+  report/listing.cpp
+  report/results_json.cpp
+  report/run_case.cpp
+)
+target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(imra_core PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json)
+
+add_executable(imra app/main.cpp)
+target_link_libraries(imra PRIVATE imra_core)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
+  add_subdirectory(plot)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)
+  add_subdirectory(structure)
+endif()
+
+# Unit tests live beside the code they test (*_test.cpp), labelled `unit`.
+file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/deck/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/solve/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp)
+add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
+target_link_libraries(imra_unit_tests PRIVATE imra_core GTest::gtest_main)
+target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(imra_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

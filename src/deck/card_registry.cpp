@@ -1,0 +1,273 @@
+#include "deck/card_registry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace imra::deck {
+
+bool Range::contains(double v) const {
+  if (lo && (lo_open ? !(v > *lo) : !(v >= *lo))) return false;
+  if (hi && (hi_open ? !(v < *hi) : !(v <= *hi))) return false;
+  return true;
+}
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+std::string Range::describe(std::string_view f) const {
+  std::string name(f);
+  if (lo && hi)
+    return num(*lo) + (lo_open ? " < " : " <= ") + name + (hi_open ? " < " : " <= ") + num(*hi);
+  if (lo) return name + (lo_open ? " > " : " >= ") + num(*lo);
+  if (hi) return name + (hi_open ? " < " : " <= ") + num(*hi);
+  return {};
+}
+
+const FieldSpec* CardSpec::field(std::string_view n) const {
+  for (const auto& f : fields)
+    if (f.name == n) return &f;
+  return nullptr;
+}
+
+int CardSpec::field_index(std::string_view n) const {
+  for (size_t i = 0; i < fields.size(); ++i)
+    if (fields[i].name == n) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+
+FieldSpec real(std::string name, Dimension dim, std::string help) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Real;
+  f.dim = dim;
+  f.help = std::move(help);
+  return f;
+}
+FieldSpec integer(std::string name, std::string help) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Integer;
+  f.help = std::move(help);
+  return f;
+}
+FieldSpec choice(std::string name, std::vector<std::string> choices, std::string help) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Choice;
+  f.choices = std::move(choices);
+  f.help = std::move(help);
+  return f;
+}
+FieldSpec text(std::string name, std::string help) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Text;
+  f.help = std::move(help);
+  return f;
+}
+
+std::vector<CardSpec> declare() {
+  using D = Dimension;
+  std::vector<CardSpec> r;
+
+  r.push_back({"UNITS", "Unit system of every dimensional field of the deck.",
+               "Selects how dimensional fields are read. SI: m, kg, s, N. ENGLISH: ft, slug, s, lbf. "
+               "NONDIM: lengths divided by the rotor radius R, masses per length by the reference mass "
+               "per length m0, times multiplied by the rotor speed Omega (so RADIUS and OMEGA are 1.0). "
+               "Angles are in degrees in every system. Every field is converted once, when the deck is read.",
+               CardKind::Data, false, 1,
+               {choice("SYSTEM", {"SI", "ENGLISH", "NONDIM"}, "Unit system.").req()}});
+
+  r.push_back({"TITLE", "Case title, printed in the listing and results.",
+               "Columns 9-80 are the title text (free text, no fields).", CardKind::FreeText, false, 0,
+               {text("TEXT", "Title text.")}});
+
+  r.push_back({"ROTOR", "Rotor geometry, speed and air density.",
+               "One per deck. The blade's flexible span runs from ROOTOFF (the root offset, or hinge offset "
+               "of an articulated rotor) to RADIUS. Either RHO here or LOCK on the AERO card fixes the "
+               "aerodynamic scale; give one of them.",
+               CardKind::Data, false, 1,
+               {integer("NBLADE", "Number of blades.").req().ge(1).le(12),
+                real("RADIUS", D::Length, "Rotor radius R (NONDIM: 1.0).").req().gt(0),
+                real("OMEGA", D::AngularVelocity, "Nominal rotor speed (NONDIM: 1.0).").req().gt(0),
+                real("PRECONE", D::Angle, "Precone angle (carried for the forward-flight operators; the "
+                                          "vacuum modes are computed without it).")
+                    .def("0.0").ge(-15).le(15),
+                real("ROOTOFF", D::Length, "Root offset: radial position of the blade root (hingeless) or of "
+                                           "the flap and lag hinges (articulated).")
+                    .def("0.0").ge(0),
+                real("RHO", D::Density, "Air density (NONDIM: rho R^2 / m0). Blank if AERO LOCK is given.").gt(0),
+                real("MREF", D::MassPerLength, "Reference mass per length m0 used to make the model "
+                                               "nondimensional. Blank: the mean mass per length of the "
+                                               "flexible span. Ignored in NONDIM decks (m0 = 1).")
+                    .gt(0)}});
+
+  r.push_back({"ROOT", "Root condition: hingeless, or articulated with springs and dampers.",
+               "HINGELESS: the blade is clamped at ROOTOFF in lag and flap. ARTICUL: flap and lag hinges at "
+               "ROOTOFF (coincident), each with a rotational spring and a damper. In both cases the pitch "
+               "bearing is at the root: KPITCH blank means a rigid pitch link (torsion clamped at the root), "
+               "a value gives a pitch-link spring. Without a ROOT card the rotor is hingeless with a rigid "
+               "pitch link.",
+               CardKind::Data, false, 0,
+               {choice("TYPE", {"HINGELESS", "ARTICUL"}, "Root type.").def("HINGELESS"),
+                real("KFLAP", D::RotationalSpring, "Flap hinge spring (ARTICUL).").def("0.0").ge(0),
+                real("CFLAP", D::RotationalDamper, "Flap hinge damper (ARTICUL).").def("0.0").ge(0),
+                real("KLAG", D::RotationalSpring, "Lag hinge spring (ARTICUL).").def("0.0").ge(0),
+                real("CLAG", D::RotationalDamper, "Lag damper (ARTICUL).").def("0.0").ge(0),
+                real("KPITCH", D::RotationalSpring, "Pitch-link stiffness about the pitch axis; blank = rigid.")
+                    .gt(0)}});
+
+  r.push_back({"BLSTA", "Blade property station (two or more, radially increasing).",
+               "Sectional properties at radial station X, linearly interpolated between stations. The "
+               "stations must increase strictly and cover the flexible span [ROOTOFF, RADIUS]. Offsets are "
+               "measured from the elastic axis along the chord, positive toward the leading edge. The "
+               "continuation line carries offsets, chord and twist.",
+               CardKind::Data, true, 2,
+               {real("X", D::Length, "Radial station, from the rotation axis.").req().ge(0),
+                real("MASS", D::MassPerLength, "Mass per unit length.").req().gt(0),
+                real("EIFLAP", D::BendingStiffness, "Flap (out-of-plane, about the chord line) bending "
+                                                    "stiffness at zero pitch.")
+                    .req()
+                    .gt(0),
+                real("EILAG", D::BendingStiffness, "Lag (in-plane, chordwise) bending stiffness.").req().gt(0),
+                real("GJ", D::BendingStiffness, "Torsion stiffness.").req().gt(0),
+                real("EA", D::Force, "Axial stiffness (blank: inextensional blade).").gt(0),
+                real("KM1", D::Length, "Mass radius of gyration about the chord line (thickness-wise).")
+                    .def("0.0")
+                    .ge(0),
+                real("KM2", D::Length, "Mass radius of gyration about the normal to the chord (chordwise).")
+                    .def("0.0")
+                    .ge(0),
+                real("EG", D::Length, "Centre-of-mass offset from the elastic axis, + toward the leading edge.")
+                    .def("0.0"),
+                real("XA", D::Length, "Aerodynamic-centre offset from the elastic axis, + toward the leading "
+                                      "edge.")
+                    .def("0.0"),
+                real("CHORD", D::Length, "Chord.").req().gt(0),
+                real("TWIST", D::Angle, "Built-in twist (nose up positive).").def("0.0").ge(-45).le(45)}});
+
+  r.push_back({"CONM", "Concentrated mass on the elastic axis (a tip mass, say).",
+               "A point mass at radial station X, with an optional rotary inertia about the elastic axis "
+               "(it adds to the torsional inertia).",
+               CardKind::Data, true, 0,
+               {real("X", D::Length, "Radial station.").req().ge(0),
+                real("MASS", D::Mass, "Mass.").req().gt(0),
+                real("IX", D::MassInertia, "Rotary inertia about the elastic axis.").def("0.0").ge(0)}});
+
+  r.push_back({"DAMP", "Structural damping of the blade.",
+               "Structural damping coefficients g (hysteretic, as a fraction of the elastic force); the "
+               "equivalent viscous damping ratio of a mode is g/2 weighted by its strain-energy fractions.",
+               CardKind::Data, false, 0,
+               {real("GFLAP", D::None, "Flap structural damping g.").def("0.0").ge(0).le(1),
+                real("GLAG", D::None, "Lag structural damping g.").def("0.0").ge(0).le(1),
+                real("GTORS", D::None, "Torsion structural damping g.").def("0.0").ge(0).le(1)}});
+
+  r.push_back({"AERO", "Section aerodynamics (linear) and the Lock number.",
+               "Lift slope, profile drag and moment coefficients of a linear airfoil. LOCK, when given, fixes "
+               "the Lock number gamma = rho a c R^4 / I_b and the air density is derived from it (then ROTOR "
+               "RHO must be blank). The reference chord c is the chord at 0.75 R.",
+               CardKind::Data, false, 0,
+               {real("A", D::None, "Lift-curve slope, per radian.").def("6.283185307").gt(0).le(10),
+                real("CD0", D::None, "Profile drag coefficient.").def("0.01").ge(0).le(1),
+                real("CM0", D::None, "Moment coefficient about the aerodynamic centre.").def("0.0").ge(-1).le(1),
+                real("LOCK", D::None, "Lock number (blank: computed from ROTOR RHO).").gt(0).le(50)}});
+
+  r.push_back({"FLIGHT", "Flight condition.",
+               "Advance ratio and thrust coefficient of the operating point (C_T = T / (rho pi R^2 (Omega "
+               "R)^2)). Used by the forward-flight analyses; the listing prints C_T/sigma.",
+               CardKind::Data, false, 0,
+               {real("MU", D::None, "Advance ratio.").def("0.0").ge(0).le(1),
+                real("CT", D::None, "Thrust coefficient.").gt(0).le(0.1)}});
+
+  r.push_back({"MESH", "Finite-element mesh of the blade.",
+               "NELEM equal beam elements over the flexible span. Each element has Hermite cubic lag and flap "
+               "bending and quadratic torsion with a mid node (11 degrees of freedom).",
+               CardKind::Data, false, 0, {integer("NELEM", "Number of elements.").def("10").ge(1).le(200)}});
+
+  r.push_back({"MODES", "Rotating coupled normal modes kept in the modal basis.",
+               "Free vibration in vacuum at the given collective pitch. The basis keeps the lowest NLAG lag, "
+               "NFLAP flap and NTORS torsion modes (classified by kinetic-energy fractions); the listing "
+               "prints the lowest NPRINT modes.",
+               CardKind::Data, false, 0,
+               {integer("NLAG", "Lag modes kept.").def("2").ge(0).le(20),
+                integer("NFLAP", "Flap modes kept.").def("3").ge(0).le(20),
+                integer("NTORS", "Torsion modes kept.").def("1").ge(0).le(20),
+                real("PITCH", D::Angle, "Collective pitch at which the modes are computed.").def("0.0").ge(-30).le(30),
+                integer("NPRINT", "Modes printed in the listing.").def("10").ge(1).le(100)}});
+
+  r.push_back({"FANPLOT", "Fan (Campbell) diagram data: frequencies against rotor speed.",
+               "Rotating frequencies for rotor speeds from OMIN to OMAX times the nominal speed, in NSTEP "
+               "equal steps; frequencies are given per nominal rev. OMIN = 0 gives the non-rotating blade.",
+               CardKind::Data, false, 0,
+               {real("OMIN", D::None, "Lowest rotor speed / nominal.").def("0.0").ge(0),
+                real("OMAX", D::None, "Highest rotor speed / nominal.").def("1.2").gt(0).le(5),
+                integer("NSTEP", "Number of steps.").def("12").ge(1).le(200)}});
+
+  r.push_back({"TUNE", "Adjust a stiffness scale factor so a rotating frequency hits a target.",
+               "Each TUNE card pairs one mode (LAG1, FLAP2, TORS1, ...: kind and order as classified at the "
+               "MODES pitch) with one stiffness (EIFLAP, EILAG or GJ) whose values at every station are "
+               "multiplied by a common factor. All TUNE cards are solved together by Ceres least squares; "
+               "the listing shows the factors found and the frequencies reached.",
+               CardKind::Data, true, 0,
+               {text("MODE", "Mode label: LAG<n>, FLAP<n> or TORS<n>.").req(),
+                real("TARGET", D::None, "Target frequency, per rev.").req().gt(0).le(50),
+                choice("PARAM", {"EIFLAP", "EILAG", "GJ"}, "Stiffness to scale.").req()}});
+
+  r.push_back({"INCLUDE", "Read another deck file here.",
+               "INCLUDE 'file' reads the named file (relative to the including file) as if its cards stood "
+               "here: airfoil tables, shared blade data. Included files need no ENDDATA.",
+               CardKind::Directive, true, 0, {text("FILE", "Quoted file name.").req()}});
+
+  r.push_back({"ENDDATA", "End of the deck.",
+               "Required as the last card of the main deck; anything after it is ignored.",
+               CardKind::Directive, false, 0, {}});
+  return r;
+}
+
+int edit_distance(std::string_view a, std::string_view b) {
+  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = static_cast<int>(i);
+    for (size_t j = 1; j <= b.size(); ++j)
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+const std::vector<CardSpec>& card_registry() {
+  static const std::vector<CardSpec> registry = declare();
+  return registry;
+}
+
+const CardSpec* find_card(std::string_view name) {
+  for (const auto& c : card_registry())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> suggest_cards(std::string_view name) {
+  std::vector<std::pair<int, std::string>> scored;
+  for (const auto& c : card_registry()) {
+    int d = edit_distance(name, c.name);
+    bool prefix = name.size() >= 3 && c.name.rfind(name.substr(0, 3), 0) == 0;
+    if (d <= 2 || prefix) scored.emplace_back(prefix && d > 2 ? 3 : d, c.name);
+  }
+  std::sort(scored.begin(), scored.end());
+  std::vector<std::string> out;
+  for (auto& [d, n] : scored) out.push_back(n);
+  return out;
+}
+
+}  // namespace imra::deck

@@ -1,0 +1,72 @@
+#include "fem/beam_element.hpp"
+
+#include <cmath>
+
+#include "fem/gauss_quadrature.hpp"
+#include "fem/shape_functions.hpp"
+
+namespace imra::fem {
+
+namespace {
+using Vec = Eigen::Matrix<double, kElementDofs, 1>;
+
+// Symmetric rank-2 update: K += c (a b^T + b a^T).
+void sym(ElementMatrix& K, double c, const Vec& a, const Vec& b) { K.noalias() += c * (a * b.transpose() + b * a.transpose()); }
+void outer(ElementMatrix& K, double c, const Vec& a) { K.noalias() += c * a * a.transpose(); }
+}  // namespace
+
+ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const CentrifugalTension& tension,
+                                      double x0, double x1, double pitch) {
+  ElementMatrices E;
+  const double l = x1 - x0;
+  std::vector<double> cuts{x0};
+  for (double b : rotor.blade.breakpoints(x0, x1)) cuts.push_back(b);
+  cuts.push_back(x1);
+  const QuadratureRule& q = gauss_legendre(kGaussPoints);
+
+  for (size_t piece = 1; piece < cuts.size(); ++piece) {
+    const double a = cuts[piece - 1], b = cuts[piece];
+    for (size_t g = 0; g < q.points.size(); ++g) {
+      const double x = a + (b - a) * q.points[g];
+      const double wq = (b - a) * q.weights[g];
+      const double s = (x - x0) / l;
+      const HermiteValues H = hermite_cubic(s, l);
+      const QuadraticValues N = lagrange_quadratic(s, l);
+      Vec v = Vec::Zero(), vx = Vec::Zero(), vxx = Vec::Zero();
+      Vec w = Vec::Zero(), wx = Vec::Zero(), wxx = Vec::Zero();
+      Vec p = Vec::Zero(), px = Vec::Zero();
+      for (int i = 0; i < 4; ++i) {
+        v[i] = H.h[i], vx[i] = H.dh[i], vxx[i] = H.d2h[i];
+        w[4 + i] = H.h[i], wx[4 + i] = H.dh[i], wxx[4 + i] = H.d2h[i];
+      }
+      for (int i = 0; i < 3; ++i) p[8 + i] = N.n[i], px[8 + i] = N.dn[i];
+
+      const model::SectionProperties sp = rotor.blade.at(x);
+      const double th = pitch + sp.twist, c = std::cos(th), sn = std::sin(th);
+      // Bending stiffness in the (lag, flap) axes of the pitched section.
+      const double kvv = sp.ei_lag * c * c + sp.ei_flap * sn * sn;
+      const double kww = sp.ei_flap * c * c + sp.ei_lag * sn * sn;
+      const double kvw = (sp.ei_lag - sp.ei_flap) * sn * c;
+      outer(E.elastic, wq * kvv, vxx);
+      outer(E.elastic, wq * kww, wxx);
+      sym(E.elastic, wq * kvw, vxx, wxx);
+      outer(E.elastic, wq * sp.gj, px);
+
+      const double m = sp.mass, T = tension(x);
+      outer(E.rotational, wq * T, vx);
+      outer(E.rotational, wq * T, wx);
+      outer(E.rotational, -wq * m, v);
+      sym(E.rotational, wq * m * sp.eg * sn, v, p);
+      outer(E.rotational, wq * m * (sp.km2 * sp.km2 - sp.km1 * sp.km1) * std::cos(2 * th), p);
+      sym(E.rotational, wq * m * sp.eg * x, p, Vec(c * wx - sn * vx));
+
+      outer(E.mass, wq * m, v);
+      outer(E.mass, wq * m, w);
+      sym(E.mass, wq * m * sp.eg, p, Vec(c * w - sn * v));
+      outer(E.mass, wq * m * sp.km_squared(), p);
+    }
+  }
+  return E;
+}
+
+}  // namespace imra::fem

@@ -1,0 +1,35 @@
+#pragma once
+// Element matrices of the rotating blade linearised about the undeformed
+// state at geometric pitch theta_G(x) = pitch + twist(x)
+// (doc/theory/rotating-beam-element.md):
+//   mass        T  = 1/2 int [ m (vdot^2 + wdot^2) + 2 m e_g phidot (wdot cos - vdot sin) + m k_m^2 phidot^2 ]
+//   elastic     U  = 1/2 int [ K_vv v''^2 + 2 K_vw v'' w'' + K_ww w''^2 + GJ phi'^2 ]
+//   rotational  Ur = 1/2 int [ T (v'^2 + w'^2) - m v^2 + 2 m e_g sin v phi
+//                             + m (k_m2^2 - k_m1^2) cos 2theta phi^2 + 2 m e_g x phi (w' cos - v' sin) ]
+// The rotational part is per Omega^2 (nondimensional Omega = 1), so that a
+// rotor speed ratio r scales it by r^2.
+#include <Eigen/Dense>
+
+#include "fem/blade_mesh.hpp"
+#include "fem/centrifugal_tension.hpp"
+#include "model/rotor_model.hpp"
+
+namespace imra::fem {
+
+using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
+
+struct ElementMatrices {
+  ElementMatrix mass = ElementMatrix::Zero();
+  ElementMatrix elastic = ElementMatrix::Zero();
+  ElementMatrix rotational = ElementMatrix::Zero();
+};
+
+// Gauss points per piece: integrands are polynomials of degree <= 7 on each
+// piece between property stations (exact with 4 points); trigonometric
+// functions of the twist are not polynomial, so 6 points are used.
+inline constexpr int kGaussPoints = 6;
+
+ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const CentrifugalTension& tension,
+                                      double x0, double x1, double pitch);
+
+}  // namespace imra::fem

@@ -1,0 +1,47 @@
+#pragma once
+// Rotating coupled normal modes in vacuum (generalised symmetric eigenproblem
+// K(r) q = omega^2 M q), sorted, normalised to unit generalised mass, classified,
+// and the modal basis [Phi] of Eq. 46 chosen from them.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "fem/assembly.hpp"
+#include "fem/mode_classification.hpp"
+#include "model/analysis_case.hpp"
+
+namespace imra::fem {
+
+struct Mode {
+  std::string label;          // FLAP1, LAG2, TORS1, ...
+  ModeKind kind = ModeKind::Flap;
+  int order = 1;              // n-th mode of its kind
+  double omega_squared = 0;   // (omega / Omega_0)^2; negative = divergent
+  double frequency = 0;       // omega / Omega_0 (per nominal rev); sign of omega_squared kept
+  std::array<double, 3> kinetic_fractions{};  // lag, flap, torsion
+  double structural_damping_ratio = 0;        // zeta from the DAMP card, g/2 weighted by strain energy
+  Eigen::VectorXd shape;      // global dofs (zeros at constraints), unit generalised mass
+};
+
+struct ModalSolution {
+  BladeMatrices matrices;
+  double speed_ratio = 1.0;
+  std::vector<Mode> modes;    // ascending frequency
+};
+
+// Solves at rotor speed ratio r (1 = nominal) and collective `pitch` (rad).
+ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio = 1.0);
+
+// The modes kept in the basis [Phi]: the lowest n_lag lag, n_flap flap and
+// n_torsion torsion modes, in frequency order. Throws std::runtime_error naming
+// the kind when the mesh has fewer modes of a kind than asked for.
+std::vector<int> select_modal_basis(const ModalSolution& s, const model::ModeSelection& sel);
+
+// [Phi]: columns are the kept mode shapes over the global dofs.
+Eigen::MatrixXd modal_matrix(const ModalSolution& s, const std::vector<int>& basis);
+
+const Mode* find_mode(const ModalSolution& s, const std::string& label);
+
+}  // namespace imra::fem

@@ -1,0 +1,40 @@
+#pragma once
+// What a deck asks IMRA to do with the rotor model.
+#include <string>
+#include <vector>
+
+#include "model/rotor_model.hpp"
+
+namespace imra::model {
+
+enum class TunedStiffness { EiFlap, EiLag, Gj };
+
+struct TuneTarget {
+  std::string mode_label;   // "FLAP1", "LAG2", "TORS1"
+  double target = 0.0;      // per rev
+  TunedStiffness param = TunedStiffness::EiFlap;
+};
+
+struct ModeSelection {
+  int n_lag = 2, n_flap = 3, n_torsion = 1;
+  double pitch = 0.0;  // collective pitch of the modal analysis, rad
+  int n_print = 10;
+};
+
+struct FanPlotRequest {
+  bool requested = false;
+  double speed_min = 0.0, speed_max = 1.2;  // / nominal rotor speed
+  int steps = 12;
+};
+
+struct AnalysisCase {
+  std::string name;        // file stem of the deck: names <case>.out and <case>.json
+  std::string title;
+  RotorModel rotor;
+  int n_elements = 10;
+  ModeSelection modes;
+  FanPlotRequest fan;
+  std::vector<TuneTarget> tune;
+};
+
+}  // namespace imra::model

@@ -1,0 +1,120 @@
+#include "report/results_json.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "imra_config.hpp"
+#include "model/nondimensional_groups.hpp"
+
+namespace imra::report {
+
+namespace {
+using nlohmann::json;
+
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json shape_json(const fem::BladeMesh& mesh, const Eigen::VectorXd& q) {
+  json x = json::array(), v = json::array(), w = json::array(), p = json::array();
+  for (int i = 0; i < mesh.n_nodes(); ++i) {
+    x.push_back(mesh.nodes()[static_cast<size_t>(i)]);
+    v.push_back(q[mesh.node_dof(i, fem::NodeDof::V)]);
+    w.push_back(q[mesh.node_dof(i, fem::NodeDof::W)]);
+    p.push_back(q[mesh.node_dof(i, fem::NodeDof::Phi)]);
+  }
+  return {{"x", x}, {"v", v}, {"w", w}, {"phi", p}};
+}
+
+const char* param_name(model::TunedStiffness p) {
+  switch (p) {
+    case model::TunedStiffness::EiFlap: return "EIFLAP";
+    case model::TunedStiffness::EiLag: return "EILAG";
+    case model::TunedStiffness::Gj: return "GJ";
+  }
+  return "?";
+}
+}  // namespace
+
+std::vector<int> reported_modes(const CaseResults& r) {
+  std::vector<int> idx;
+  const int n = std::min<int>(r.analysis.modes.n_print, static_cast<int>(r.modes.modes.size()));
+  for (int i = 0; i < n; ++i) idx.push_back(i);
+  for (int b : r.basis)
+    if (std::find(idx.begin(), idx.end(), b) == idx.end()) idx.push_back(b);
+  std::sort(idx.begin(), idx.end());
+  return idx;
+}
+
+json results_json(const CaseResults& r) {
+  const model::RotorModel& rm = r.analysis.rotor;
+  json j;
+  j["schema"] = kResultsSchema;
+  j["imra_version"] = config::version;
+  j["case"] = r.analysis.name;
+  j["title"] = r.analysis.title;
+  j["deck"] = {{"path", r.deck.main_file},
+               {"sha256", r.deck.sha256},
+               {"units", std::string(deck::unit_system_name(r.deck.units))},
+               {"files", r.deck.files_read}};
+  j["reference_scales"] = {{"dimensional", rm.scales.dimensional},
+                           {"radius_m", rm.scales.radius},
+                           {"omega_rad_s", rm.scales.omega},
+                           {"mass_per_length_kg_m", rm.scales.mass_per_length}};
+  json groups = json::object();
+  for (const auto& g : model::nondimensional_groups(rm)) groups[g.key] = number(g.value);
+  j["groups"] = groups;
+  j["mesh"] = {{"n_elements", r.analysis.n_elements},
+               {"n_dofs", r.modes.matrices.mesh.n_dofs()},
+               {"n_free_dofs", static_cast<int>(r.modes.matrices.free_dofs.size())}};
+  j["modal_analysis"] = {{"pitch_deg", r.analysis.modes.pitch * 180.0 / std::numbers::pi},
+                         {"speed_ratio", r.modes.speed_ratio}};
+  if (r.tuning) {
+    json cards = json::array();
+    for (size_t i = 0; i < r.analysis.tune.size(); ++i) {
+      const auto& t = r.analysis.tune[i];
+      cards.push_back({{"mode", t.mode_label},
+                       {"param", param_name(t.param)},
+                       {"target_per_rev", t.target},
+                       {"factor", r.tuning->factors[i]},
+                       {"frequency_per_rev", number(r.tuning->frequencies[i])}});
+    }
+    json hist = json::array();
+    for (const auto& h : r.tuning->history) hist.push_back({{"iteration", h.iteration}, {"cost", h.cost}});
+    j["tuning"] = {{"converged", r.tuning->converged}, {"cards", cards}, {"history", hist}};
+  }
+  json modes = json::array();
+  for (int i : reported_modes(r)) {
+    const fem::Mode& m = r.modes.modes[static_cast<size_t>(i)];
+    const bool in_basis = std::find(r.basis.begin(), r.basis.end(), i) != r.basis.end();
+    modes.push_back({{"index", i},
+                     {"label", m.label},
+                     {"kind", fem::kind_name(m.kind)},
+                     {"order", m.order},
+                     {"omega_squared", m.omega_squared},
+                     {"frequency_per_rev", m.frequency},
+                     {"frequency_hz", rm.scales.dimensional ? number(m.frequency * rm.scales.omega / (2 * std::numbers::pi))
+                                                            : json(nullptr)},
+                     {"kinetic_energy_fraction",
+                      {{"lag", m.kinetic_fractions[0]}, {"flap", m.kinetic_fractions[1]}, {"torsion", m.kinetic_fractions[2]}}},
+                     {"structural_damping_ratio", m.structural_damping_ratio},
+                     {"in_basis", in_basis},
+                     {"shape", shape_json(r.modes.matrices.mesh, m.shape)}});
+  }
+  j["modes"] = modes;
+  json basis = json::array();
+  for (int b : r.basis) basis.push_back(r.modes.modes[static_cast<size_t>(b)].label);
+  j["modal_basis"] = basis;
+  if (r.fan) {
+    json curves = json::array();
+    for (const auto& c : r.fan->curves) {
+      json f = json::array();
+      for (double v : c.frequency) f.push_back(number(v));
+      curves.push_back({{"label", c.label}, {"frequency_per_rev", f}});
+    }
+    j["fan_plot"] = {{"speed_ratio", r.fan->speed_ratio}, {"curves", curves}};
+  }
+  j["status"] = "ok";
+  return j;
+}
+
+}  // namespace imra::report

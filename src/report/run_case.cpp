@@ -1,0 +1,106 @@
+#include "report/run_case.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+#include "deck/model_builder.hpp"
+#include "report/atomic_file.hpp"
+#include "report/listing.hpp"
+#include "report/results_json.hpp"
+
+namespace imra::report {
+
+std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::string& path, std::ostream& err) {
+  deck::Diagnostics diag;
+  deck::DeckText text = deck::read_deck_text(path, diag);
+  if (text.files_read.empty()) {
+    diag.print(err);
+    return std::nullopt;
+  }
+  deck::Deck d = deck::check_deck(text, diag);
+  std::optional<model::AnalysisCase> ac;
+  if (!diag.has_errors()) ac = deck::build_analysis_case(d, diag);
+  if (diag.has_errors() || !ac) {
+    diag.print(err);
+    return std::nullopt;
+  }
+  if (diag.warning_count()) diag.print(err);
+  return std::make_pair(std::move(d), std::move(*ac));
+}
+
+CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
+  CaseResults r;
+  r.deck = std::move(d);
+  r.untuned = ac.rotor;
+  if (!ac.tune.empty()) {
+    r.tuning = solve::tune_frequencies(ac.rotor, ac.tune, ac.n_elements, ac.modes.pitch);
+    if (!r.tuning->converged) {
+      std::ostringstream o;
+      o << "TUNE did not converge (" << r.tuning->report << ")\n  iteration history (cost = 1/2 sum of squared "
+        << "frequency errors, per rev):\n";
+      for (const auto& h : r.tuning->history) o << "    " << h.iteration << "  " << h.cost << "\n";
+      o << "  last frequencies:";
+      for (size_t i = 0; i < ac.tune.size(); ++i)
+        o << " " << ac.tune[i].mode_label << "=" << r.tuning->frequencies[i] << " (target " << ac.tune[i].target << ")";
+      throw SolverFailure(o.str());
+    }
+  }
+  r.modes = fem::rotating_modes(ac.rotor, ac.n_elements, ac.modes.pitch);
+  try {
+    r.basis = fem::select_modal_basis(r.modes, ac.modes);
+  } catch (const std::runtime_error& e) {
+    throw SolverFailure(e.what());
+  }
+  if (ac.fan.requested)
+    r.fan = fem::fan_plot(ac.rotor, ac.n_elements, ac.modes.pitch, ac.fan, ac.modes.n_print);
+  r.analysis = std::move(ac);
+  return r;
+}
+
+int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
+             std::ostream& err) {
+  deck::Diagnostics diag;
+  deck::DeckText text = deck::read_deck_text(deck_path, diag);
+  if (text.files_read.empty()) {
+    diag.print(err);
+    return kExitInputError;
+  }
+  deck::Deck d = deck::check_deck(text, diag);
+  std::optional<model::AnalysisCase> ac;
+  if (!diag.has_errors()) ac = deck::build_analysis_case(d, diag);
+  if (diag.has_errors() || !ac) {
+    diag.print(err);
+    err << "imra: " << deck_path << ": deck has errors; nothing was solved or written\n";
+    return kExitInputError;
+  }
+  if (diag.warning_count()) diag.print(err);
+  if (check_only) {
+    out << deck_path << ": deck is valid (" << d.cards.size() << " cards, units "
+        << deck::unit_system_name(d.units) << ")\n";
+    return kExitOk;
+  }
+  CaseResults r;
+  try {
+    r = solve_case(std::move(d), std::move(*ac));
+  } catch (const SolverFailure& e) {
+    err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
+    return kExitSolverFailure;
+  }
+  const std::string listing = listing_text(r, diag);
+  const std::string json = results_json(r).dump(2) + "\n";
+  try {
+    std::filesystem::create_directories(out_dir);
+    const std::string base = (std::filesystem::path(out_dir) / r.analysis.name).string();
+    write_file_atomically(base + ".json", json);
+    write_file_atomically(base + ".out", listing);
+    out << run_summary(r);
+    out << "  wrote " << base << ".out and " << base << ".json\n";
+  } catch (const std::exception& e) {
+    err << "imra: " << e.what() << "\n";
+    return kExitOutputError;
+  }
+  return kExitOk;
+}
+
+}  // namespace imra::report

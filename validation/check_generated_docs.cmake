@@ -1,0 +1,18 @@
+# Fails when doc/deck-reference.md or decks/template.deck differ from what the
+# card registry generates (run `make docs` to refresh them).
+foreach(pair "--markdown;${COMMITTED}" "--template;${TEMPLATE}")
+  list(GET pair 0 flag)
+  list(GET pair 1 file)
+  execute_process(COMMAND ${IMRA} cards ${flag} OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "imra cards ${flag} failed (${rc})")
+  endif()
+  if(NOT EXISTS ${file})
+    message(FATAL_ERROR "${file} is missing: run `make docs`")
+  endif()
+  file(READ ${file} committed)
+  if(NOT committed STREQUAL generated)
+    message(FATAL_ERROR "${file} is stale: it differs from `imra cards ${flag}`; run `make docs` and commit it")
+  endif()
+endforeach()
+message(STATUS "generated docs are current")
