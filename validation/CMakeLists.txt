@@ -1,1 +1,50 @@
-# placeholder, filled below
+# Validation suite: decks compared with reference tables (reference/*.csv), and
+# bad decks that must fail with the expected diagnostics.
+add_executable(imra-validate
+  harness/validate_main.cpp
+  harness/validation_case.cpp
+  harness/reference_table.cpp
+  harness/quantity_path.cpp)
+target_link_libraries(imra-validate PRIVATE imra_core)
+
+set(IMRA_VALIDATION_OUT ${CMAKE_BINARY_DIR}/validation)
+
+# One CTest per case folder; labels come from the case's `labels` line.
+file(GLOB IMRA_CASES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cases/*)
+set(IMRA_CASE_TESTS "")
+foreach(case_dir ${IMRA_CASES})
+  if(NOT EXISTS ${case_dir}/case.txt)
+    continue()
+  endif()
+  get_filename_component(case ${case_dir} NAME)
+  file(STRINGS ${case_dir}/case.txt label_line REGEX "^labels")
+  string(REGEX REPLACE "^labels[ \t]+" "" labels "${label_line}")
+  string(REGEX REPLACE "[ \t]+" ";" labels "${labels}")
+  add_test(NAME validation.${case}
+           COMMAND imra-validate ${case_dir} --reference ${CMAKE_SOURCE_DIR}/reference
+                   --report ${IMRA_VALIDATION_OUT}/cases/${case}.md)
+  set_tests_properties(validation.${case} PROPERTIES LABELS "validation;${labels}")
+  list(APPEND IMRA_CASE_TESTS validation.${case})
+endforeach()
+
+# Bad decks: each validation/bad_decks/NAME.deck has NAME.expect (exit code and
+# the diagnostic lines that must appear).
+file(GLOB IMRA_BAD_DECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/*.deck)
+foreach(deck ${IMRA_BAD_DECKS})
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME bad_deck.${name}
+           COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra> -DDECK=${deck}
+                   -DEXPECT=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/${name}.expect
+                   -DWORK=${IMRA_VALIDATION_OUT}/bad_decks/${name}
+                   -DREPORT=${IMRA_VALIDATION_OUT}/bad_decks/${name}.md
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
+  set_tests_properties(bad_deck.${name} PROPERTIES LABELS "validation;deck;bad_deck"
+                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks)
+  list(APPEND IMRA_CASE_TESTS bad_deck.${name})
+endforeach()
+
+# The comparison report: runs after every case (pass or fail) and gathers them.
+add_test(NAME validation.report
+         COMMAND ${CMAKE_COMMAND} -DOUT=${IMRA_VALIDATION_OUT} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report.cmake)
+set_tests_properties(validation.report PROPERTIES LABELS "validation;report" DEPENDS "${IMRA_CASE_TESTS}")

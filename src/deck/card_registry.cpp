@@ -111,13 +111,13 @@ std::vector<CardSpec> declare() {
                     .gt(0)}});
 
   r.push_back({"ROOT", "Root condition: hingeless, or articulated with springs and dampers.",
-               "HINGELESS: the blade is clamped at ROOTOFF in lag and flap. ARTICUL: flap and lag hinges at "
+               "CLAMPED (a hingeless rotor): the blade is clamped at ROOTOFF in lag and flap. ARTICUL: flap and lag hinges at "
                "ROOTOFF (coincident), each with a rotational spring and a damper. In both cases the pitch "
                "bearing is at the root: KPITCH blank means a rigid pitch link (torsion clamped at the root), "
-               "a value gives a pitch-link spring. Without a ROOT card the rotor is hingeless with a rigid "
+               "a value gives a pitch-link spring. Without a ROOT card the root is CLAMPED with a rigid "
                "pitch link.",
                CardKind::Data, false, 0,
-               {choice("TYPE", {"HINGELESS", "ARTICUL"}, "Root type.").def("HINGELESS"),
+               {choice("TYPE", {"CLAMPED", "ARTICUL"}, "Root type: CLAMPED (hingeless) or ARTICUL (articulated).").def("CLAMPED"),
                 real("KFLAP", D::RotationalSpring, "Flap hinge spring (ARTICUL).").def("0.0").ge(0),
                 real("CFLAP", D::RotationalDamper, "Flap hinge damper (ARTICUL).").def("0.0").ge(0),
                 real("KLAG", D::RotationalSpring, "Lag hinge spring (ARTICUL).").def("0.0").ge(0),
@@ -208,7 +208,7 @@ std::vector<CardSpec> declare() {
                "equal steps; frequencies are given per nominal rev. OMIN = 0 gives the non-rotating blade.",
                CardKind::Data, false, 0,
                {real("OMIN", D::None, "Lowest rotor speed / nominal.").def("0.0").ge(0),
-                real("OMAX", D::None, "Highest rotor speed / nominal.").def("1.2").gt(0).le(5),
+                real("OMAX", D::None, "Highest rotor speed / nominal.").def("1.2").gt(0).le(20),
                 integer("NSTEP", "Number of steps.").def("12").ge(1).le(200)}});
 
   r.push_back({"TUNE", "Adjust a stiffness scale factor so a rotating frequency hits a target.",

@@ -53,22 +53,23 @@ std::string upper(std::string s) {
 bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& raw, UnitSystem units,
                  FieldValue& v, Diagnostics& diag, bool from_default) {
   const std::string where_name = describe_field(card, f, v.field_no, v.continuation);
+  // `msg` continues the field's name: ": expected ..." or " = -0.3 m violates ...".
   auto fail = [&](const std::string& msg, std::string hint = {}) {
-    if (from_default) throw std::logic_error("registry default of " + where_name + " is invalid: " + msg);
-    diag.error(v.where, where_name + ": " + msg, v.width, std::move(hint));
+    if (from_default) throw std::logic_error("registry default of " + where_name + " is invalid" + msg);
+    diag.error(v.where, where_name + msg, v.width, std::move(hint));
     return false;
   };
   switch (f.type) {
     case FieldType::Integer: {
       ParsedNumber p = parse_integer_field(raw);
-      if (!p.ok) return fail(p.problem);
+      if (!p.ok) return fail(": " + p.problem);
       v.number = p.value;
       v.text = raw;
       break;
     }
     case FieldType::Real: {
       ParsedNumber p = parse_real_field(raw);
-      if (!p.ok) return fail(p.problem);
+      if (!p.ok) return fail(": " + p.problem);
       v.number = p.value;
       v.text = raw;
       break;
@@ -78,7 +79,7 @@ bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& ra
       if (std::find(f.choices.begin(), f.choices.end(), u) == f.choices.end()) {
         std::string list;
         for (const auto& c : f.choices) list += (list.empty() ? "" : ", ") + c;
-        return fail("'" + raw + "' is not one of " + list);
+        return fail(": '" + raw + "' is not one of " + list);
       }
       v.text = u;
       return true;
@@ -89,7 +90,7 @@ bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& ra
   }
   if (!f.range.empty() && !f.range.contains(v.number)) {
     std::string unit = unit_label(units, f.dim);
-    return fail("= " + raw + (unit == "-" ? "" : " " + unit) + " violates " + f.range.describe(f.name));
+    return fail(" = " + raw + (unit == "-" ? "" : " " + unit) + " violates " + f.range.describe(f.name));
   }
   v.number *= to_si_factor(units, f.dim);
   return true;

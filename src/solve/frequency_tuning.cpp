@@ -47,7 +47,9 @@ struct History : ceres::IterationCallback {
   explicit History(std::vector<TuningIteration>* o) : out(o) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     out->push_back({s.iteration, s.cost, std::sqrt(2.0 * s.cost)});
-    return ceres::SOLVER_CONTINUE;
+    // Stop once the worst frequency error is well inside the tolerance.
+    return std::sqrt(2.0 * s.cost) < 0.01 * kTuneTolerance ? ceres::SOLVER_TERMINATE_SUCCESSFULLY
+                                                           : ceres::SOLVER_CONTINUE;
   }
 };
 

@@ -1,0 +1,15 @@
+#pragma once
+// Addresses one number in a results file: `modes[FLAP1].frequency_per_rev`,
+// `fan_plot.curves[LAG1].frequency_per_rev[3]`, `groups.lock_number`. A bracket
+// holds an array index or the `label` of an array element.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace imra::validation {
+
+// The number at `path`, or nullopt with `why` saying which segment failed.
+std::optional<double> lookup_quantity(const nlohmann::json& results, const std::string& path, std::string& why);
+
+}  // namespace imra::validation

@@ -1,0 +1,168 @@
+// imra-validate: runs one validation case and compares its results with the
+// reference tables; writes a markdown report fragment.
+//   imra-validate CASE_DIR --reference DIR [--report FILE]
+// Exit 0 when every check passes, 1 when any fails, 2 on a malformed case.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "quantity_path.hpp"
+#include "reference_table.hpp"
+#include "report/results_json.hpp"
+#include "report/run_case.hpp"
+#include "validation_case.hpp"
+
+namespace {
+
+using namespace imra;
+using namespace imra::validation;
+
+std::string g(double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.8g", v);
+  return b;
+}
+
+struct Row {
+  std::string check, computed, reference, difference, tolerance, verdict, source;
+};
+
+nlohmann::json solve_deck(const std::string& deck, int n_elements_override = 0) {
+  std::ostringstream err;
+  auto loaded = report::load_case(deck, err);
+  if (!loaded) throw std::runtime_error("deck " + deck + " has errors:\n" + err.str());
+  if (n_elements_override > 0) loaded->second.n_elements = n_elements_override;
+  return report::results_json(report::solve_case(std::move(loaded->first), std::move(loaded->second)));
+}
+
+bool within(double computed, double ref, const Tolerance& t) {
+  if (!std::isfinite(computed)) return false;  // NaN always fails
+  const double d = std::abs(computed - ref);
+  return t.relative ? d <= t.value * std::abs(ref) : d <= t.value;
+}
+
+std::string diff_text(double c, double r) {
+  const double d = c - r;
+  return g(d) + (r != 0 ? " (" + g(100.0 * d / std::abs(r)) + " %)" : "");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir, ref_dir, report_path;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--reference" && i + 1 < argc) ref_dir = argv[++i];
+    else if (a == "--report" && i + 1 < argc) report_path = argv[++i];
+    else if (dir.empty()) dir = a;
+    else {
+      std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE]\n";
+      return 2;
+    }
+  }
+  if (dir.empty() || ref_dir.empty()) {
+    std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE]\n";
+    return 2;
+  }
+  ValidationCase vc;
+  std::vector<Row> rows;
+  std::map<std::string, ReferenceTable> tables;
+  bool all_pass = true;
+  try {
+    vc = read_validation_case(dir);
+    const std::string deck = dir + "/" + vc.deck;
+    const nlohmann::json main = solve_deck(deck);
+    std::map<std::string, nlohmann::json> others;
+    auto table = [&](const std::string& name) -> const ReferenceTable& {
+      if (!tables.count(name)) tables.emplace(name, read_reference_table(ref_dir, name));
+      return tables.at(name);
+    };
+    auto reference = [&](const Check& k) -> const ReferenceValue& {
+      const ReferenceTable& t = table(k.table);
+      auto it = t.values.find(k.id);
+      if (it == t.values.end())
+        throw std::runtime_error(dir + "/case.txt:" + std::to_string(k.line) + ": no id '" + k.id + "' in table " + k.table);
+      return it->second;
+    };
+    for (const Check& k : vc.checks) {
+      std::string why;
+      Row row;
+      row.check = "`" + k.quantity + "`";
+      row.tolerance = k.tolerance.text;
+      if (k.kind == Check::Kind::Reference) {
+        const ReferenceValue& rv = reference(k);
+        auto c = lookup_quantity(main, k.quantity, why);
+        row.computed = c ? g(*c) : "missing: " + why;
+        row.reference = g(rv.value);
+        row.difference = c ? diff_text(*c, rv.value) : "-";
+        row.source = k.table + ":" + k.id + (rv.note.empty() ? "" : " (" + rv.note + ")");
+        row.verdict = c && within(*c, rv.value, k.tolerance) ? "PASS" : "FAIL";
+      } else if (k.kind == Check::Kind::Same) {
+        if (!others.count(k.other_deck)) others[k.other_deck] = solve_deck(dir + "/" + k.other_deck);
+        auto c = lookup_quantity(main, k.quantity, why);
+        std::string why2;
+        auto r = lookup_quantity(others[k.other_deck], k.quantity, why2);
+        row.computed = c ? g(*c) : "missing: " + why;
+        row.reference = r ? g(*r) : "missing: " + why2;
+        row.difference = c && r ? diff_text(*c, *r) : "-";
+        row.source = "second deck " + k.other_deck;
+        row.verdict = c && r && within(*c, *r, k.tolerance) ? "PASS" : "FAIL";
+      } else {
+        const ReferenceValue& rv = reference(k);
+        std::vector<double> err;
+        std::string values;
+        for (int n : k.meshes) {
+          auto c = lookup_quantity(solve_deck(deck, n), k.quantity, why);
+          if (!c) throw std::runtime_error(dir + ": " + why);
+          err.push_back(std::abs(*c - rv.value));
+          values += (values.empty() ? "" : ", ") + std::to_string(n) + ": " + g(*c);
+        }
+        std::string rates;
+        double last = 0.0;
+        bool decreasing = true;
+        for (size_t i = 1; i < err.size(); ++i) {
+          last = std::log(err[i - 1] / err[i]) / std::log(double(k.meshes[i]) / k.meshes[i - 1]);
+          decreasing = decreasing && err[i] < err[i - 1];
+          rates += (rates.empty() ? "" : ", ") + g(last);
+        }
+        row.check = "convergence rate of `" + k.quantity + "` (NELEM " + values + ")";
+        row.computed = "rates " + rates;
+        row.reference = g(k.expected_rate);
+        row.difference = g(last - k.expected_rate) + " (finest pair)";
+        row.source = k.table + ":" + k.id + " (exact value " + g(rv.value) + ")";
+        row.verdict = decreasing && std::abs(last - k.expected_rate) <= k.tolerance.value ? "PASS" : "FAIL";
+      }
+      all_pass = all_pass && row.verdict == "PASS";
+      rows.push_back(row);
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "imra-validate: " << e.what() << "\n";
+    return 2;
+  }
+
+  std::ostringstream md;
+  md << "### " << vc.name << ": " << vc.title << "\n\n";
+  md << "Deck `validation/cases/" << vc.name << "/" << vc.deck << "`. Verdict: **" << (all_pass ? "PASS" : "FAIL")
+     << "**\n\n";
+  md << "| check | computed | reference | difference | tolerance | result | reference source |\n";
+  md << "|---|---|---|---|---|---|---|\n";
+  for (const Row& r : rows)
+    md << "| " << r.check << " | " << r.computed << " | " << r.reference << " | " << r.difference << " | " << r.tolerance
+       << " | " << r.verdict << " | " << r.source << " |\n";
+  if (!tables.empty()) {
+    md << "\nSources:\n\n";
+    for (const auto& [name, t] : tables)
+      md << "- `reference/" << name << ".csv` (" << t.kind << "): " << t.title << ". " << t.source << "\n";
+  }
+  md << "\n";
+  std::cout << md.str();
+  if (!report_path.empty()) {
+    std::filesystem::create_directories(std::filesystem::path(report_path).parent_path());
+    std::ofstream(report_path) << md.str();
+  }
+  return all_pass ? 0 : 1;
+}
