@@ -63,7 +63,7 @@ struct Reader {
       std::string why = !fs::exists(path, ec) ? "no such file" : fs::is_directory(path, ec) ? "is a directory"
                                                                                            : "permission denied";
       if (from)
-        diag.error(*from, "cannot read INCLUDE file '" + shown_name + "' (" + path.string() + "): " + why,
+        diag.error(*from, "cannot read INCLUDE file '" + shown_name + "' (" + fs::absolute(path).lexically_normal().string() + "): " + why,
                    static_cast<int>(shown_name.size()) + 2);
       else
         diag.error(shown_name, "cannot read deck file '" + shown_name + "': " + why);

@@ -86,13 +86,14 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
                  c["X"].width);
   }
   const double tol = 1e-9 * radius_si;
-  if (stations.front()->real("X") > root_offset_si + tol)
+  const bool ordered = diag.error_count() == errors_before;
+  if (ordered && stations.front()->real("X") > root_offset_si + tol)
     diag.error((*stations.front())["X"].where,
                "first BLSTA station X = " + stations.front()->text("X") +
                    " starts outboard of the blade root ROOTOFF = " + rotor->text("ROOTOFF") +
                    ": stations must cover the flexible span",
                (*stations.front())["X"].width);
-  if (stations.back()->real("X") < radius_si - tol)
+  if (ordered && stations.back()->real("X") < radius_si - tol)
     diag.error((*stations.back())["X"].where,
                "last BLSTA station X = " + stations.back()->text("X") + " ends inboard of the tip RADIUS = " +
                    rotor->text("RADIUS") + ": stations must cover the flexible span",

@@ -1,0 +1,43 @@
+// Drawing surface on top of OSMesa: everything is given in final-image pixels
+// and rasterised at `scale` x supersampling; finish() box-filters down to the
+// final image, which gives the anti-aliasing.
+#pragma once
+
+#include <optional>
+
+#include "plot/geometry.hpp"
+#include "plot/osmesa_context.hpp"
+
+namespace imra::plot {
+
+class GlCanvas {
+ public:
+  // Clears to white. Throws Error when OSMesa is unusable.
+  GlCanvas(int width, int height, int scale);
+
+  // Restricts drawing to an integer pixel rectangle; nullopt = whole image.
+  void set_clip(const std::optional<Rect>& r);
+
+  // Triangles in one colour; with alpha < 1 every pixel is blended once, so
+  // overlapping parts of one stroke or band do not darken.
+  void fill(const Triangles& tris, Color c);
+
+  // Arbitrary polygon (concave, self-intersecting) filled with the even-odd rule.
+  void fill_even_odd(const std::vector<Vec2>& poly, Color c);
+
+  // Axis-aligned rectangle; with integer corners it covers whole pixels exactly.
+  void fill_rect(double x0, double y0, double x1, double y1, Color c);
+
+  // Waits for GL and returns the downsampled image (top row first, opaque).
+  Image finish();
+
+ private:
+  OsmesaContext gl_;
+  int width_, height_, scale_;
+  void draw_bbox(const Triangles& tris);
+};
+
+// Supersampling factor used for a figure of this size.
+int supersampling_for(int width, int height);
+
+}  // namespace imra::plot
