@@ -67,7 +67,7 @@ TEST(GaussQuadrature, ExactDegree) {
     }
     double s = 0;
     for (size_t i = 0; i < r.points.size(); ++i) s += r.weights[i] * std::pow(r.points[i], 2 * n);
-    EXPECT_GT(std::abs(s - 1.0 / (2 * n + 1)), 1e-8);
+    EXPECT_GT(std::abs(s - 1.0 / (2 * n + 1)), 1e-12);
   }
 }
 

@@ -102,7 +102,7 @@ FigurePlan plan_figure(const Figure& fig, TextRenderer& text) {
     top0 = kOuterPad + tb.height() + 2;
     plan.labels.push_back({tb, W / 2, double(kOuterPad), HAlign::Center, VAlign::Top});
   }
-  const double cell_w = W / fig.cols, cell_h = (H - top0) / fig.rows;
+  const double cell_w = W / fig.cols, cell_h = (H - top0) / fig.rows;  // first guess only
 
   // Data extents; with share_x every panel uses the union and the first explicit xlim.
   std::vector<Extent> xe(n), ye(n);
@@ -135,6 +135,7 @@ FigurePlan plan_figure(const Figure& fig, TextRenderer& text) {
   }
 
   std::vector<AxisPlan> xa(n), ya(n);
+  std::vector<double> col_x(fig.cols);  // left edge of each column of panels
   std::vector<double> ylabel_h(n), xtick_h(n);
   for (int iter = 0; iter < 5; ++iter) {
     // Limits and ticks for the current box sizes.
@@ -181,11 +182,20 @@ FigurePlan plan_figure(const Figure& fig, TextRenderer& text) {
       rt[row_of(p)] = std::max(rt[row_of(p)], top[p]);
       rb[row_of(p)] = std::max(rb[row_of(p)], bottom[p]);
     }
+    // Equal plot-area sizes: what the margins leave is shared evenly between rows (columns).
+    double margins_w = 0, margins_h = 0;
+    for (int c = 0; c < fig.cols; ++c) margins_w += cl[c] + cr[c];
+    for (int r = 0; r < fig.rows; ++r) margins_h += rt[r] + rb[r];
+    const double box_w = (W - margins_w) / fig.cols, box_h = (H - top0 - margins_h) / fig.rows;
+    for (int c = 0; c < fig.cols; ++c) col_x[c] = c == 0 ? 0.0 : col_x[c - 1] + cl[c - 1] + box_w + cr[c - 1];
+    std::vector<double> row_y(fig.rows);
+    for (int r = 0; r < fig.rows; ++r) row_y[r] = r == 0 ? top0 : row_y[r - 1] + rt[r - 1] + box_h + rb[r - 1];
     std::vector<Box> next(n);
     for (int p = 0; p < n; ++p) {
       const int c = col_of(p), r = row_of(p);
-      next[p] = {int(std::lround(c * cell_w + cl[c])), int(std::lround(top0 + r * cell_h + rt[r])),
-                 int(std::lround((c + 1) * cell_w - cr[c])), int(std::lround(top0 + (r + 1) * cell_h - rb[r]))};
+      const double x0 = col_x[c] + cl[c], y0 = row_y[r] + rt[r];
+      next[p] = {int(std::lround(x0)), int(std::lround(y0)), int(std::lround(x0 + box_w)),
+                 int(std::lround(y0 + box_h))};
       if (next[p].x1 - next[p].x0 < 16 || next[p].y1 - next[p].y0 < 16)
         throw Error("plot: " + panel_name(fig.panels[p], p) + " leaves no room for the plot area in a " +
                     std::to_string(fig.width_px) + "x" + std::to_string(fig.height_px) +
@@ -228,7 +238,7 @@ FigurePlan plan_figure(const Figure& fig, TextRenderer& text) {
                              HAlign::Right, VAlign::Top});
     }
     if (!ax.ylabel.empty())
-      pp.labels.push_back({text.shape(ax.ylabel, kAxisLabelPt), col_of(p) * cell_w + kOuterPad,
+      pp.labels.push_back({text.shape(ax.ylabel, kAxisLabelPt), col_x[col_of(p)] + kOuterPad,
                            g.top_px + g.height_px / 2, HAlign::Left, VAlign::Center, true});
     if (!ax.title.empty())
       pp.labels.push_back({text.shape(ax.title, kPanelTitlePt), g.left_px + g.width_px / 2,

@@ -32,10 +32,13 @@ void draw_line(GlCanvas& canvas, const std::vector<Vec2>& pts, LineStyle ls, dou
 void draw_markers(GlCanvas& canvas, const std::vector<Vec2>& pts, Marker m, double size, double lw, Color c,
                   const Rect& clip) {
   if (m == Marker::None || size <= 0) return;
+  // Markers stay visible on thick lines; the strokes of x and + stay thinner than the marker.
+  size = std::max(size, 2.5 * lw);
+  const double stroke = std::clamp(lw, 1.2, std::max(1.2, size / 4));
   Triangles tris;
   for (const Vec2& p : pts)
     if (p.x >= clip.x0 && p.x <= clip.x1 && p.y >= clip.y0 && p.y <= clip.y1)
-      marker_triangles(m, p, size, std::max(1.2, lw), tris);
+      marker_triangles(m, p, size, stroke, tris);
   canvas.fill(tris, c);
 }
 

@@ -42,7 +42,7 @@ NiceStep nice_step(double span, int target) {
     for (double m : {1.0, 2.0, 2.5, 5.0}) {
       const NiceStep s{m, e + de};
       const double n = span / s.value();
-      const double err = std::abs(std::log(n / target)) + (m == 2.5 ? 0.08 : 0.0);  // 2.5 slightly less preferred
+      const double err = std::abs(std::log(n / target)) + (m == 2.5 ? 0.25 : 0.0);  // 2.5 only when clearly better
       if (err < best_err) {
         best_err = err;
         best = s;
@@ -58,28 +58,19 @@ std::pair<double, double> nice_limits(double lo, double hi, bool pad, int target
     hi += d;
   }
   const double span = hi - lo;
-  const double step = nice_step(span, target).value();
-  const double tol = 1e-9 * span;
-  auto snap_down = [&](double v) { return std::floor((v + tol) / step) * step; };
-  auto snap_up = [&](double v) { return std::ceil((v - tol) / step) * step; };
-  double a, b;
+  const NiceStep step = nice_step(span, target);
+  const double sv = step.value(), tol = 1e-9 * span;
+  // Tick multiples built from the exact decimal step, so limits carry no float noise either.
+  auto snap_down = [&](double v) { return multiple(static_cast<long long>(std::floor((v + tol) / sv)), step); };
+  auto snap_up = [&](double v) { return multiple(static_cast<long long>(std::ceil((v - tol) / sv)), step); };
   if (pad) {
-    // Margin of 4 % outside the data; round out to a tick when that costs at most 15 %.
-    const double pa = lo - 0.04 * span, pb = hi + 0.04 * span;
-    const double sa = snap_down(pa), sb = snap_up(pb);
-    a = (lo - sa <= 0.15 * span) ? sa : lo - 0.05 * span;
-    b = (sb - hi <= 0.15 * span) ? sb : hi + 0.05 * span;
-  } else {
-    const double sa = snap_down(lo), sb = snap_up(hi);
-    a = (lo - sa <= 0.05 * span) ? sa : lo;
-    b = (sb - hi <= 0.05 * span) ? sb : hi;
+    // Margin of 4 % outside the data; round out to a tick when that costs at most 15 %, else 5 %.
+    const double sa = snap_down(lo - 0.04 * span), sb = snap_up(hi + 0.04 * span);
+    return {lo - sa <= 0.15 * span ? sa : lo - 0.05 * span, sb - hi <= 0.15 * span ? sb : hi + 0.05 * span};
   }
-  // Clean up rounding residue such as 0.30000000000000004 in the limits themselves.
-  auto clean = [&](double v) {
-    const double r = std::round(v / step) * step;
-    return std::abs(r - v) <= tol ? r : v;
-  };
-  return {clean(a), clean(b)};
+  // Independent axis: tight, unless a tick lies within 5 % outside.
+  const double sa = snap_down(lo), sb = snap_up(hi);
+  return {lo - sa <= 0.05 * span ? sa : lo, sb - hi <= 0.05 * span ? sb : hi};
 }
 
 std::pair<double, double> log_limits(double lo, double hi) {

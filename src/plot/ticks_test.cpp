@@ -84,8 +84,11 @@ TEST(Ticks, NiceLimitsCoverDataAndStayNice) {
   std::tie(a, b) = nice_limits(-0.9, 0.9, true, 6);
   EXPECT_DOUBLE_EQ(a, -1.0);
   EXPECT_DOUBLE_EQ(b, 1.0);
-  std::tie(a, b) = nice_limits(-0.93, 0.93, true, 6);  // no cheap tick: plain 5 % margin
-  EXPECT_NEAR(b, 0.93 + 0.05 * 1.86, 1e-12);
+  std::tie(a, b) = nice_limits(-0.93, 0.93, true, 6);
+  EXPECT_EQ(b, 1.2);  // exactly, no float noise
+  std::tie(a, b) = nice_limits(0.0, 0.97, true, 5);  // no cheap tick: plain 5 % margin
+  EXPECT_NEAR(a, -0.0485, 1e-12);
+  EXPECT_NEAR(b, 0.97 + 0.0485, 1e-12);
   // Degenerate range opens a window.
   std::tie(a, b) = nice_limits(2.0, 2.0, true, 5);
   EXPECT_LT(a, 2.0);

@@ -1,0 +1,148 @@
+#include "deck/deck_reader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "deck/content_hash.hpp"
+#include "deck/deck_checker.hpp"
+
+namespace imra::deck {
+
+namespace {
+namespace fs = std::filesystem;
+
+fs::path scratch() {
+  fs::path d = fs::temp_directory_path() / ("imra_deck_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+                                            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::create_directories(d);
+  return d;
+}
+
+std::string write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+  return p.string();
+}
+
+const std::string kTail =
+    "UNITS   SI\n"
+    "ROTOR   4       5.0     40.0    0.0     0.0     1.225\n"
+    "MESH    10\n"
+    "ENDDATA\n";
+
+Deck checked(const std::string& path, Diagnostics& diag) { return read_deck(path, diag); }
+}  // namespace
+
+// The same BLSTA card written in small, large and free field reads identically.
+TEST(DeckReader, ThreeFormsNormaliseToTheSameCard) {
+  const fs::path d = scratch();
+  const std::string small =
+      "BLSTA   0.5     5.77    5.77+4  1.71+5  1.32+4          0.0     0.125\n"
+      "+       0.01    -0.02   0.275   -8.0\n";
+  const std::string large =
+      "BLSTA*  0.5             5.77            5.77+4          1.71+5\n"
+      "*       1.32+4                          0.0             0.125\n"
+      "*       0.01            -0.02           0.275           -8.0\n";
+  const std::string free_field =
+      "BLSTA, 0.5, 5.77, 5.77+4, 1.71+5, 1.32+4, , 0.0, 0.125\n"
+      "+, 0.01, -0.02, 0.275, -8.0\n";
+  const std::string free_flow = "BLSTA, 0.5, 5.77, 5.77+4, 1.71+5, 1.32+4, , 0.0, 0.125, 0.01, -0.02, 0.275, -8.0\n";
+  std::vector<std::vector<double>> values;
+  for (const std::string* body : {&small, &large, &free_field, &free_flow}) {
+    Diagnostics diag;
+    Deck deck = checked(write(d / "f.deck", *body + *body + kTail), diag);
+    ASSERT_FALSE(diag.has_errors()) << *body;
+    const Card* c = deck.first("BLSTA");
+    ASSERT_NE(c, nullptr);
+    std::vector<double> v;
+    for (const auto& fv : c->values) v.push_back(fv.number);
+    values.push_back(v);
+    EXPECT_FALSE((*c)["EA"].has_value());
+    EXPECT_TRUE((*c)["EG"].given);
+  }
+  for (size_t k = 1; k < values.size(); ++k) EXPECT_EQ(values[k], values[0]) << "form " << k;
+  EXPECT_DOUBLE_EQ(values[0][0], 0.5);
+  EXPECT_DOUBLE_EQ(values[0][11], -8.0 * 3.14159265358979323846 / 180.0);  // TWIST in radians
+}
+
+TEST(DeckReader, ContinuationFieldsKeepTheirPhysicalPosition) {
+  const fs::path d = scratch();
+  Diagnostics diag;
+  write(d / "c.deck",
+        "BLSTA   0.0     5.77    5.77+4  1.71+5  1.32+4          0.0     0.125\n"
+        "+       0.0     0.0     -0.30   0.0\n" +
+            kTail);
+  check_deck(read_deck_text((d / "c.deck").string(), diag), diag);
+  ASSERT_TRUE(diag.has_errors());
+  bool found = false;
+  for (const auto& e : diag.all())
+    if (e.message.find("BLSTA continuation 1 field 4 (CHORD) = -0.30 m violates CHORD > 0") != std::string::npos) {
+      found = true;
+      EXPECT_EQ(e.where.line, 2);
+      EXPECT_EQ(e.where.column, 25);
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(DeckReader, IncludeIsRelativeToTheIncludingFileAndEchoed) {
+  const fs::path d = scratch();
+  fs::create_directories(d / "blade");
+  write(d / "blade" / "stations.inc",
+        "$ shared blade data\n"
+        "BLSTA   0.0     5.77    5.77+4  1.71+5  1.32+4          0.0     0.125\n"
+        "+       0.0     0.0     0.275   0.0\n"
+        "BLSTA   5.0     5.77    5.77+4  1.71+5  1.32+4          0.0     0.125\n"
+        "+       0.0     0.0     0.275   0.0\n");
+  write(d / "main.deck", "INCLUDE 'blade/stations.inc'\n" + kTail);
+  Diagnostics diag;
+  Deck deck = read_deck((d / "main.deck").string(), diag);
+  EXPECT_FALSE(diag.has_errors());
+  EXPECT_EQ(deck.all("BLSTA").size(), 2u);
+  EXPECT_EQ(deck.files_read.size(), 2u);
+  bool echoed = false;
+  for (const auto& e : deck.echo) echoed = echoed || (e.depth == 1 && e.text == "$ shared blade data");
+  EXPECT_TRUE(echoed);
+}
+
+TEST(DeckReader, IncludeCycleIsAnError) {
+  const fs::path d = scratch();
+  write(d / "a.inc", "INCLUDE 'b.inc'\n");
+  write(d / "b.inc", "INCLUDE 'a.inc'\n");
+  write(d / "main.deck", "INCLUDE 'a.inc'\n" + kTail);
+  Diagnostics diag;
+  read_deck_text((d / "main.deck").string(), diag);
+  ASSERT_TRUE(diag.has_errors());
+  EXPECT_NE(diag.all().front().message.find("INCLUDE cycle"), std::string::npos);
+}
+
+TEST(DeckReader, ErrorsAreAllCollected) {
+  const fs::path d = scratch();
+  write(d / "e.deck",
+        "UNITS   SI\n"
+        "ROTOR   4.0     5       40.0\n"
+        "MESH    10.0\n"
+        "MODSE   2\n"
+        "ENDDATA\n");
+  Diagnostics diag;
+  read_deck((d / "e.deck").string(), diag);
+  // NBLADE real, RADIUS integer, NELEM real, unknown MODSE, missing BLSTA cards
+  EXPECT_EQ(diag.error_count(), 5);
+}
+
+TEST(DeckReader, FreeFieldAcceptsTabs) {
+  const fs::path d = scratch();
+  Diagnostics diag;
+  Deck deck = read_deck(write(d / "t.deck", "MESH,\t12\n" + std::string("UNITS   SI\nENDDATA\n")), diag);
+  EXPECT_EQ(deck.first("MESH")->integer("NELEM"), 12);
+}
+
+// FIPS 180-2 test vectors.
+TEST(ContentHash, Sha256Vectors) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+            "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+}  // namespace imra::deck
