@@ -14,7 +14,7 @@ Eigen::VectorXd BladeMatrices::expand(const Eigen::VectorXd& r) const {
 BladeMatrices assemble_blade(const model::RotorModel& rotor, int n_elements, double pitch) {
   BladeMesh mesh(rotor.root_offset, rotor.radius, n_elements);
   const int n = mesh.n_dofs();
-  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), Ke = M, Kr = M;
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n), Ke = M, Kr = M, Kt = M;
   CentrifugalTension tension(rotor);
 
   for (int e = 0; e < mesh.n_elements(); ++e) {
@@ -24,7 +24,8 @@ BladeMatrices assemble_blade(const model::RotorModel& rotor, int n_elements, dou
       for (int j = 0; j < kElementDofs; ++j) {
         M(dofs[i], dofs[j]) += em.mass(i, j);
         Ke(dofs[i], dofs[j]) += em.elastic(i, j);
-        Kr(dofs[i], dofs[j]) += em.rotational(i, j);
+        Kr(dofs[i], dofs[j]) += em.tension(i, j) + em.inertial(i, j);
+        Kt(dofs[i], dofs[j]) += em.tension(i, j);
       }
   }
 
@@ -65,7 +66,7 @@ BladeMatrices assemble_blade(const model::RotorModel& rotor, int n_elements, dou
   else
     fix(NodeDof::Phi);
 
-  BladeMatrices bm{mesh, {}, std::vector<int>(static_cast<size_t>(n), -1), {}, {}, {}};
+  BladeMatrices bm{mesh, {}, std::vector<int>(static_cast<size_t>(n), -1), {}, {}, {}, {}};
   for (int i = 0; i < n; ++i)
     if (!fixed[static_cast<size_t>(i)]) {
       bm.reduced_of[static_cast<size_t>(i)] = static_cast<int>(bm.free_dofs.size());
@@ -75,11 +76,13 @@ BladeMatrices assemble_blade(const model::RotorModel& rotor, int n_elements, dou
   bm.mass.resize(r, r);
   bm.elastic.resize(r, r);
   bm.rotational.resize(r, r);
+  bm.tension.resize(r, r);
   for (int i = 0; i < r; ++i)
     for (int j = 0; j < r; ++j) {
       bm.mass(i, j) = M(bm.free_dofs[i], bm.free_dofs[j]);
       bm.elastic(i, j) = Ke(bm.free_dofs[i], bm.free_dofs[j]);
       bm.rotational(i, j) = Kr(bm.free_dofs[i], bm.free_dofs[j]);
+      bm.tension(i, j) = Kt(bm.free_dofs[i], bm.free_dofs[j]);
     }
   return bm;
 }

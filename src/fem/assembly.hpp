@@ -16,6 +16,7 @@ struct BladeMatrices {
   std::vector<int> free_dofs;   // reduced index -> global dof
   std::vector<int> reduced_of;  // global dof -> reduced index, -1 if constrained
   Eigen::MatrixXd mass, elastic, rotational;  // reduced, symmetric
+  Eigen::MatrixXd tension;                    // the centrifugal-tension part of `rotational` (reduced)
 
   // K(r) = K_elastic + r^2 K_rotational for rotor speed ratio r = Omega / Omega_0.
   Eigen::MatrixXd stiffness(double speed_ratio = 1.0) const {

@@ -53,12 +53,12 @@ ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const Cent
       outer(E.elastic, wq * sp.gj, px);
 
       const double m = sp.mass, T = tension(x);
-      outer(E.rotational, wq * T, vx);
-      outer(E.rotational, wq * T, wx);
-      outer(E.rotational, -wq * m, v);
-      sym(E.rotational, wq * m * sp.eg * sn, v, p);
-      outer(E.rotational, wq * m * (sp.km2 * sp.km2 - sp.km1 * sp.km1) * std::cos(2 * th), p);
-      sym(E.rotational, wq * m * sp.eg * x, p, Vec(c * wx - sn * vx));
+      outer(E.tension, wq * T, vx);
+      outer(E.tension, wq * T, wx);
+      outer(E.inertial, -wq * m, v);
+      sym(E.inertial, wq * m * sp.eg * sn, v, p);
+      outer(E.inertial, wq * m * (sp.km2 * sp.km2 - sp.km1 * sp.km1) * std::cos(2 * th), p);
+      sym(E.inertial, wq * m * sp.eg * x, p, Vec(c * wx - sn * vx));
 
       outer(E.mass, wq * m, v);
       outer(E.mass, wq * m, w);

@@ -21,7 +21,12 @@ using ElementMatrix = Eigen::Matrix<double, kElementDofs, kElementDofs>;
 struct ElementMatrices {
   ElementMatrix mass = ElementMatrix::Zero();
   ElementMatrix elastic = ElementMatrix::Zero();
-  ElementMatrix rotational = ElementMatrix::Zero();
+  // Per Omega^2: tension = the T (v'^2 + w'^2) part (it belongs to the structural
+  // operator, Eq. 53); inertial = lag softening, propeller moment, c.g. couplings
+  // (they come from the inertia operator). rotational = tension + inertial.
+  ElementMatrix tension = ElementMatrix::Zero();
+  ElementMatrix inertial = ElementMatrix::Zero();
+  ElementMatrix rotational() const { return tension + inertial; }
 };
 
 // Gauss points per piece: integrands are polynomials of degree <= 7 on each

@@ -6,7 +6,11 @@
 namespace imra::fem {
 
 ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio) {
-  ModalSolution sol{assemble_blade(rotor, n_elements, pitch), speed_ratio, {}};
+  return rotating_modes(rotor, assemble_blade(rotor, n_elements, pitch), speed_ratio);
+}
+
+ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matrices, double speed_ratio) {
+  ModalSolution sol{std::move(matrices), speed_ratio, {}};
   const BladeMatrices& bm = sol.matrices;
   const Eigen::MatrixXd K = bm.stiffness(speed_ratio);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, bm.mass);

@@ -33,6 +33,8 @@ struct ModalSolution {
 
 // Solves at rotor speed ratio r (1 = nominal) and collective `pitch` (rad).
 ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio = 1.0);
+// The same from matrices already assembled (the fan plot reuses them: K(r) = K_e + r^2 K_r).
+ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matrices, double speed_ratio);
 
 // The modes kept in the basis [Phi]: the lowest n_lag lag, n_flap flap and
 // n_torsion torsion modes, in frequency order. Throws std::runtime_error naming

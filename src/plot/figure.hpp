@@ -24,13 +24,13 @@ enum class Marker { None, Circle, Square, Triangle, Diamond, Cross, Plus };
 // One curve. Labels and all other strings accept the markup described in
 // plot/markup.hpp (\psi, \theta_G, x^{2}, $...$ italic math, ...).
 struct Series {
-  std::string label;  // legend text; empty = not in legend
-  std::vector<double> x, y;
+  std::string label{};  // legend text; empty = not in legend
+  std::vector<double> x{}, y{};
   LineStyle line = LineStyle::Solid;
   Marker marker = Marker::None;
-  std::optional<Color> color;  // default: colour-blind-safe cycle by series index
+  std::optional<Color> color{};  // default: next colour of a colour-blind-safe cycle
   double line_width = 1.5;     // px at the 100 dpi scale
-  std::vector<double> band_low, band_high;  // optional filled band, same size as x
+  std::vector<double> band_low{}, band_high{};  // optional filled band, same size as x
   double marker_size = 7.0;    // px, overall marker diameter
 };
 
@@ -39,15 +39,15 @@ struct RefLine {
   enum Kind { Horizontal, Vertical } kind;
   double value;
   LineStyle style;
-  std::string label;  // drawn beside the line inside the plot area; empty = none
+  std::string label{};  // drawn beside the line inside the plot area; empty = none
   Color color{0.25f, 0.25f, 0.25f};
 };
 
 // Closed polygon in data coordinates, filled with the even-odd rule
 // (a hole can be cut by walking the outer ring, then the inner ring).
 struct Polygon {
-  std::vector<double> x, y;
-  std::optional<Color> fill;  // none = outline only
+  std::vector<double> x{}, y{};
+  std::optional<Color> fill{};  // none = outline only
   Color edge{0, 0, 0};
   double edge_width = 1.0;  // px; 0 = no outline
 };
@@ -55,35 +55,35 @@ struct Polygon {
 // Text anchored at a data point: left edge at x, vertically centred on y.
 struct Text {
   double x, y;
-  std::string text;
+  std::string text{};
   double size_pt = 10;
   Color color{0, 0, 0};
 };
 
 struct Axes {
-  std::string title, xlabel, ylabel;
+  std::string title{}, xlabel{}, ylabel{};
   bool xlog = false, ylog = false, grid = true, equal_aspect = false;
-  std::optional<std::pair<double, double>> xlim, ylim;  // default: nice limits from data
+  std::optional<std::pair<double, double>> xlim{}, ylim{};  // default: nice limits from data
   enum class Legend { Best, UpperRight, UpperLeft, LowerRight, LowerLeft, None } legend = Legend::Best;
-  std::vector<Series> series;
-  std::vector<RefLine> ref_lines;
-  std::vector<Polygon> polygons;
-  std::vector<Text> texts;
+  std::vector<Series> series{};
+  std::vector<RefLine> ref_lines{};
+  std::vector<Polygon> polygons{};
+  std::vector<Text> texts{};
   // Explicit major tick positions (e.g. 0, 90, ..., 360 for azimuth); empty = automatic.
-  std::vector<double> xticks, yticks;
+  std::vector<double> xticks{}, yticks{};
 };
 
 struct Figure {
   int width_px = 1000, height_px = 700;
   int rows = 1, cols = 1;  // panel grid, row-major; stacked = cols 1
-  std::string title;
-  std::vector<Axes> panels;
+  std::string title{};
+  std::vector<Axes> panels{};
   bool share_x = false;  // panels share x limits; only the bottom row labels x
 };
 
 // Written as PNG tEXt chunks (iTXt when a value is not plain ASCII), in order.
 struct PngMetadata {
-  std::vector<std::pair<std::string, std::string>> text;
+  std::vector<std::pair<std::string, std::string>> text{};
 };
 
 // Plot-area box of one panel in image pixels (the 1-px axes box lines are the

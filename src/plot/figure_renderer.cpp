@@ -81,7 +81,7 @@ void draw_data(GlCanvas& canvas, const Axes& ax, const PanelGeometry& g) {
   for (std::size_t i = 0; i < ax.series.size(); ++i) {
     const Series& s = ax.series[i];
     if (!s.band_low.empty())
-      draw_band(canvas, to_pixels(g, s.x, s.band_low), to_pixels(g, s.x, s.band_high), series_color(s, i), clip);
+      draw_band(canvas, to_pixels(g, s.x, s.band_low), to_pixels(g, s.x, s.band_high), series_color(ax, i), clip);
   }
   for (const auto& r : ax.ref_lines) {
     if (!ref_line_visible(r, g)) continue;
@@ -99,11 +99,11 @@ void draw_data(GlCanvas& canvas, const Axes& ax, const PanelGeometry& g) {
   }
   for (std::size_t i = 0; i < ax.series.size(); ++i) {
     const Series& s = ax.series[i];
-    draw_line(canvas, to_pixels(g, s.x, s.y), s.line, s.line_width, series_color(s, i), clip);
+    draw_line(canvas, to_pixels(g, s.x, s.y), s.line, s.line_width, series_color(ax, i), clip);
   }
   for (std::size_t i = 0; i < ax.series.size(); ++i) {
     const Series& s = ax.series[i];
-    draw_markers(canvas, to_pixels(g, s.x, s.y), s.marker, s.marker_size, s.line_width, series_color(s, i), clip);
+    draw_markers(canvas, to_pixels(g, s.x, s.y), s.marker, s.marker_size, s.line_width, series_color(ax, i), clip);
   }
 }
 

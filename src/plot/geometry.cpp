@@ -108,6 +108,29 @@ std::vector<Vec2> clip_polygon(const std::vector<Vec2>& poly, const Rect& r) {
   return cur;
 }
 
+std::vector<Vec2> reduce_dense(const std::vector<Vec2>& line, double column_width) {
+  if (line.size() < 8) return line;
+  std::vector<Vec2> out;
+  out.reserve(line.size());
+  std::size_t i = 0;
+  while (i < line.size()) {
+    const double col = std::floor(line[i].x / column_width);
+    std::size_t j = i + 1;
+    std::size_t lo = i, hi = i;
+    while (j < line.size() && std::floor(line[j].x / column_width) == col) {
+      if (line[j].y < line[lo].y) lo = j;
+      if (line[j].y > line[hi].y) hi = j;
+      ++j;
+    }
+    // Run [i, j): keep first, extremes in order, last.
+    std::size_t keep[4] = {i, std::min(lo, hi), std::max(lo, hi), j - 1};
+    for (int k = 0; k < 4; ++k)
+      if (k == 0 || keep[k] != keep[k - 1]) out.push_back(line[keep[k]]);
+    i = j;
+  }
+  return out;
+}
+
 std::vector<double> dash_pattern(LineStyle style, double lw) {
   switch (style) {
     case LineStyle::Dashed: return {std::max(5.0, 4.0 * lw), std::max(3.0, 2.5 * lw)};

@@ -25,6 +25,11 @@ std::vector<std::vector<Vec2>> clip_polyline(const std::vector<Vec2>& line, cons
 // Polygon clipped to `r` (Sutherland-Hodgman); may be empty.
 std::vector<Vec2> clip_polygon(const std::vector<Vec2>& poly, const Rect& r);
 
+// Thins a dense polyline without visible change: every run of consecutive points
+// inside one column of `column_width` px is replaced by its first, lowest, highest
+// and last points (in their original order).
+std::vector<Vec2> reduce_dense(const std::vector<Vec2>& line, double column_width);
+
 // Dash pattern as alternating on/off lengths in pixels; empty = solid.
 std::vector<double> dash_pattern(LineStyle style, double line_width);
 

@@ -28,6 +28,8 @@ class GlCanvas {
   // Axis-aligned rectangle; with integer corners it covers whole pixels exactly.
   void fill_rect(double x0, double y0, double x1, double y1, Color c);
 
+  int scale() const { return scale_; }
+
   // Waits for GL and returns the downsampled image (top row first, opaque).
   Image finish();
 

@@ -58,7 +58,7 @@ LegendPlan plan_legend(const Axes& ax, const PanelGeometry& g, TextRenderer& tex
   for (std::size_t i = 0; i < ax.series.size(); ++i) {
     const Series& s = ax.series[i];
     if (s.label.empty()) continue;
-    LegendEntry e{i, series_color(s, i), text.shape(s.label, style::kLegendPt), 0};
+    LegendEntry e{i, series_color(ax, i), text.shape(s.label, style::kLegendPt), 0};
     label_w = std::max(label_w, e.label.width);
     row_h = std::max({row_h, e.label.height() + 4, s.marker != Marker::None ? s.marker_size + 3 : 0.0});
     lp.entries.push_back(std::move(e));

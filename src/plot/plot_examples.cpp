@@ -106,7 +106,7 @@ plot::Figure fan_diagram() {
   ax.ylim = std::pair{0.0, 8.0};
   ax.legend = plot::Axes::Legend::UpperLeft;
   const auto omega = linspace(0, 1.2, 25);
-  for (int n = 1; n <= 8; ++n) {
+  for (int n = 1; n <= 6; ++n) {
     plot::Series s;
     s.x = {0.0, 1.2};
     s.y = {0.0, 1.2 * n};
@@ -114,8 +114,8 @@ plot::Figure fan_diagram() {
     s.line_width = 1.0;
     s.color = plot::Color{0.45f, 0.45f, 0.45f};
     ax.series.push_back(std::move(s));
-    const double xl = std::min(1.13, 7.6 / n);
-    ax.texts.push_back({xl + 0.012, n * xl, std::to_string(n) + "/rev", 9, {0.35f, 0.35f, 0.35f}});
+    // Label just above the line where it leaves the right edge.
+    ax.texts.push_back({1.117, 1.2 * n + 0.22, std::to_string(n) + "/rev", 9, {0.35f, 0.35f, 0.35f}});
   }
   const struct { const char* name; double nu0, k; plot::Marker m; } modes[] = {
       {"1st flap", 0.0, 1.07, plot::Marker::Circle},   {"1st lag", 0.0, 0.27, plot::Marker::Square},
@@ -176,7 +176,7 @@ plot::Figure box_section() {
   cg.color = plot::Color{0, 0, 0};
   ax.series = {sc, cg};
   ax.texts.push_back({-w / 2 - f, h / 2 + 6, "flange", 9.5});
-  ax.texts.push_back({-w / 2 + t + 3, 0, "web, t = 4 mm", 9.5});
+  ax.texts.push_back({-w / 2 + t + 3, 6, "web, t = 4 mm", 9.5});
   ax.ref_lines.push_back({plot::RefLine::Horizontal, 0.0, plot::LineStyle::DashDot, "", {0.5f, 0.5f, 0.5f}});
   ax.legend = plot::Axes::Legend::UpperRight;
   fig.panels.push_back(std::move(ax));

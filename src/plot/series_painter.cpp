@@ -17,14 +17,21 @@ Rect plot_rect(const PanelGeometry& g, double margin) {
   return {g.left_px - margin, g.top_px - margin, g.left_px + g.width_px + margin, g.top_px + g.height_px + margin};
 }
 
-Color series_color(const Series& s, std::size_t index) { return s.color ? *s.color : style::cycle_color(index); }
+Color series_color(const Axes& ax, std::size_t index) {
+  const Series& s = ax.series[index];
+  if (s.color) return *s.color;
+  std::size_t automatic = 0;  // the cycle advances only over series without their own colour
+  for (std::size_t j = 0; j < index; ++j) automatic += !ax.series[j].color.has_value();
+  return style::cycle_color(automatic);
+}
 
 void draw_line(GlCanvas& canvas, const std::vector<Vec2>& pts, LineStyle ls, double width, Color c,
                const Rect& clip) {
   if (ls == LineStyle::None || width <= 0 || pts.size() < 2) return;
   const auto pattern = dash_pattern(ls, width);
   Triangles tris;
-  for (const auto& part : clip_polyline(pts, clip))
+  const std::vector<Vec2> thin = reduce_dense(pts, 1.0 / canvas.scale());  // one column per sample
+  for (const auto& part : clip_polyline(thin, clip))
     for (const auto& piece : apply_dashes(part, pattern)) stroke_polyline(piece, width, false, Cap::Butt, tris);
   canvas.fill(tris, c);
 }

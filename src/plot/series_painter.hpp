@@ -16,8 +16,9 @@ std::vector<Vec2> to_pixels(const PanelGeometry& g, const std::vector<double>& x
 // Plot area of a panel, and the same grown by `margin` px (clip window for geometry).
 Rect plot_rect(const PanelGeometry& g, double margin = 0);
 
-// Resolved colour of series `index` of a panel.
-Color series_color(const Series& s, std::size_t index);
+// Resolved colour of series `index` of a panel: its own, else the next colour of the
+// cycle (counting only the panel's series without an explicit colour).
+Color series_color(const Axes& ax, std::size_t index);
 
 void draw_line(GlCanvas& canvas, const std::vector<Vec2>& pts, LineStyle style, double width, Color c,
                const Rect& clip);
