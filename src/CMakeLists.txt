@@ -11,6 +11,8 @@ add_library(imra_core
   deck/content_hash.cpp
   deck/deck_checker.cpp
   deck/model_builder.cpp
+  deck/plot_cards.cpp
+  deck/plot_request_builder.cpp
   model/blade_properties.cpp
   model/rotor_model.cpp
   model/nondimensional_groups.cpp
@@ -32,11 +34,19 @@ add_library(imra_core
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(imra_core PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json)
 
-add_executable(imra app/main.cpp)
-target_link_libraries(imra PRIVATE imra_core)
-
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
+endif()
+# Figures from results (results -> plot::Figure), used by the app.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures/CMakeLists.txt)
+  add_subdirectory(figures)
+endif()
+
+add_executable(imra app/main.cpp)
+target_link_libraries(imra PRIVATE imra_core)
+if(TARGET imra_figures)
+  target_link_libraries(imra PRIVATE imra_figures)
+  target_compile_definitions(imra PRIVATE IMRA_HAVE_FIGURES=1)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/structure/CMakeLists.txt)
   add_subdirectory(structure)

@@ -1,5 +1,7 @@
 #include "deck/card_registry.hpp"
 
+#include "deck/plot_cards.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -220,6 +222,8 @@ std::vector<CardSpec> declare() {
                {text("MODE", "Mode label: LAG<n>, FLAP<n> or TORS<n>.").req(),
                 real("TARGET", D::None, "Target frequency, per rev.").req().gt(0).le(50),
                 choice("PARAM", {"EIFLAP", "EILAG", "GJ"}, "Stiffness to scale.").req()}});
+
+  declare_plot_cards(r);
 
   r.push_back({"INCLUDE", "Read another deck file here.",
                "INCLUDE 'file' reads the named file (relative to the including file) as if its cards stood "

@@ -1,5 +1,7 @@
 #include "deck/model_builder.hpp"
 
+#include "deck/plot_request_builder.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <regex>
@@ -234,6 +236,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
     seen_params.emplace_back(p, t);
     ac.tune.push_back(tt);
   }
+  build_plot_requests(deck, ac, diag);
   (void)fmt;
   if (diag.error_count() > errors_before) return std::nullopt;
   return ac;

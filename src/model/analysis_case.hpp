@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "model/plot_request.hpp"
 #include "model/rotor_model.hpp"
 
 namespace imra::model {
@@ -35,6 +36,7 @@ struct AnalysisCase {
   ModeSelection modes;
   FanPlotRequest fan;
   std::vector<TuneTarget> tune;
+  std::vector<PlotRequest> plots;
 };
 
 }  // namespace imra::model

@@ -59,7 +59,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
 }
 
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
-             std::ostream& err) {
+             std::ostream& err, const AfterWrite& after_write) {
   deck::Diagnostics diag;
   deck::DeckText text = deck::read_deck_text(deck_path, diag);
   if (text.files_read.empty()) {
@@ -100,6 +100,7 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
     err << "imra: " << e.what() << "\n";
     return kExitOutputError;
   }
+  if (after_write) return after_write(r, out_dir, out, err);
   return kExitOk;
 }
 

@@ -1,0 +1,14 @@
+#pragma once
+// A figure the deck asks the run to produce (PLOT card).
+#include <string>
+#include <vector>
+
+namespace imra::model {
+
+struct PlotRequest {
+  std::string kind;    // e.g. "FAN", "MODES"
+  std::string file;    // output file name (in the output folder); empty = <case>_<kind>.png
+  int width = 1000, height = 700;
+};
+
+}  // namespace imra::model
