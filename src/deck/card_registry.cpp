@@ -228,11 +228,11 @@ std::vector<CardSpec> declare() {
   r.push_back({"INCLUDE", "Read another deck file here.",
                "INCLUDE 'file' reads the named file (relative to the including file) as if its cards stood "
                "here: airfoil tables, shared blade data. Included files need no ENDDATA.",
-               CardKind::Directive, true, 0, {text("FILE", "Quoted file name.").req()}});
+               CardKind::Directive, true, 0, {text("FILE", "Quoted file name.").req()}, CardContext::Both});
 
   r.push_back({"ENDDATA", "End of the deck.",
                "Required as the last card of the main deck; anything after it is ignored.",
-               CardKind::Directive, false, 0, {}});
+               CardKind::Directive, false, 0, {}, CardContext::Both});
   return r;
 }
 

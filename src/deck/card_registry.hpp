@@ -47,6 +47,10 @@ enum class CardKind {
   Directive,  // handled by the reader itself (INCLUDE, ENDDATA)
 };
 
+// Where a card may appear: in an analysis deck, or in a figure specification
+// file (plots/*.spec, read by `imra plot`). INCLUDE and ENDDATA serve both.
+enum class CardContext { Deck, PlotSpec, Both };
+
 struct CardSpec {
   std::string name;
   std::string summary;      // one line
@@ -55,6 +59,8 @@ struct CardSpec {
   bool repeatable = false;  // may appear more than once
   int min_count = 0;        // 1 = required card; BLSTA needs 2
   std::vector<FieldSpec> fields;  // fields[i] sits in field (i % 8) + 2 of line i / 8
+  CardContext context = CardContext::Deck;
+  bool allowed_in(CardContext c) const { return context == CardContext::Both || context == c; }
 
   const FieldSpec* field(std::string_view n) const;
   int field_index(std::string_view n) const;  // -1 if absent

@@ -98,7 +98,7 @@ bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& ra
 
 }  // namespace
 
-Deck check_deck(const DeckText& text, Diagnostics& diag) {
+Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context) {
   Deck deck;
   deck.main_file = text.main_file;
   deck.sha256 = text.sha256;
@@ -121,6 +121,14 @@ Deck check_deck(const DeckText& text, Diagnostics& diag) {
       auto s = suggest_cards(rec.name);
       std::string hint = s.empty() ? std::string() : "did you mean " + s.front() + "?";
       diag.error(rec.where, "unknown card '" + rec.name + "'", rec.name_width, hint);
+      continue;
+    }
+    if (!spec->allowed_in(context)) {
+      diag.error(rec.where,
+                 "card " + spec->name + " belongs in " +
+                     (spec->context == CardContext::Deck ? "an analysis deck" : "a figure specification (plots/*.spec)") +
+                     ", not here",
+                 rec.name_width);
       continue;
     }
     if (!spec->repeatable) {
@@ -190,7 +198,7 @@ Deck check_deck(const DeckText& text, Diagnostics& diag) {
 
   // Required cards and minimum counts.
   for (const auto& spec : card_registry()) {
-    if (spec.min_count == 0 || spec.kind == CardKind::Directive) continue;
+    if (spec.min_count == 0 || spec.kind == CardKind::Directive || !spec.allowed_in(context)) continue;
     int n = 0;
     for (const auto& rec : text.cards)
       if (rec.name == spec.name) ++n;
@@ -205,9 +213,9 @@ Deck check_deck(const DeckText& text, Diagnostics& diag) {
   return deck;
 }
 
-Deck read_deck(const std::string& path, Diagnostics& diag) {
+Deck read_deck(const std::string& path, Diagnostics& diag, CardContext context) {
   DeckText t = read_deck_text(path, diag);
-  return check_deck(t, diag);
+  return check_deck(t, diag, context);
 }
 
 }  // namespace imra::deck

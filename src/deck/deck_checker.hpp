@@ -51,10 +51,12 @@ struct Deck {
   const Card* first(std::string_view name) const;
 };
 
-Deck check_deck(const DeckText& text, Diagnostics& diag);
+// `context` selects the cards allowed (and required): an analysis deck, or a
+// figure specification file.
+Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context = CardContext::Deck);
 
 // read_deck_text + check_deck.
-Deck read_deck(const std::string& path, Diagnostics& diag);
+Deck read_deck(const std::string& path, Diagnostics& diag, CardContext context = CardContext::Deck);
 
 // "BLSTA field 4 (EIFLAP)" for a field at a physical position.
 std::string describe_field(const CardSpec& card, const FieldSpec& f, int field_no, int continuation);
