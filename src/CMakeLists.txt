@@ -26,13 +26,15 @@ add_library(imra_core
   fem/mode_classification.cpp
   fem/fan_plot.cpp
   solve/frequency_tuning.cpp
+  solve/static_solution.cpp
+  structure/blade_structural_operator.cpp
   report/atomic_file.cpp
   report/listing.cpp
   report/results_json.cpp
   report/run_case.cpp
 )
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(imra_core PUBLIC Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json)
+target_link_libraries(imra_core PUBLIC imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)

@@ -19,6 +19,7 @@ Usage: python3 tools/generate_explicit_operator.py [-o FILE] [--check]
 (--check exits 1 when FILE differs from what would be generated).
 """
 import argparse
+import re
 import sys
 
 import sympy as sp
@@ -66,6 +67,8 @@ def generate():
         for i, ex in enumerate(reduced):
             lines.append(f"  {target}[{i}] = {sp.ccode(ex)};")
         text = "\n".join(lines)
+        # x^2 as a product (no pow: cheaper, and valid for any scalar type)
+        text = re.sub(r"pow\(([a-z0-9\[\]]+), 2\)", r"(\1*\1)", text)
         for i in range(8):
             text = text.replace(f"c{i}", f"c[{i}]")
         for i in range(6):

@@ -5,6 +5,7 @@
 
 #include "model/plot_request.hpp"
 #include "model/rotor_model.hpp"
+#include "model/structural_options.hpp"
 
 namespace imra::model {
 
@@ -37,6 +38,8 @@ struct AnalysisCase {
   FanPlotRequest fan;
   std::vector<TuneTarget> tune;
   std::vector<PlotRequest> plots;
+  StructuralOptions structure;
+  std::vector<StaticLoadCase> statics;
 };
 
 }  // namespace imra::model

@@ -9,6 +9,8 @@ struct PlotRequest {
   std::string kind;    // e.g. "FAN", "MODES"
   std::string file;    // output file name (in the output folder); empty = <case>_<kind>.png
   int width = 1000, height = 700;
+  bool all_modes = false;  // SELECT ALL: every mode of the results, not only the modal basis
+  std::string where;       // "deck:line:col" of the PLOT card, for messages
 };
 
 }  // namespace imra::model

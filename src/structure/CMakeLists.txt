@@ -8,6 +8,8 @@ add_library(imra_structure STATIC
   section_integrals.cpp
   composite_lamina.cpp
   stress_strain_law.cpp
+  section_model.cpp
+  element_operator.cpp
 )
 # Code includes "structure/<module>.hpp": the include root is src/.
 target_include_directories(imra_structure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
@@ -17,7 +19,8 @@ target_compile_features(imra_structure PUBLIC cxx_std_20)
 # Unit tests beside the code (*_test.cpp), labelled unit;structure.
 file(GLOB IMRA_STRUCTURE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(imra_structure_tests ${IMRA_STRUCTURE_TESTS})
-target_link_libraries(imra_structure_tests PRIVATE imra_structure GTest::gtest_main)
+target_link_libraries(imra_structure_tests PRIVATE imra_core imra_structure GTest::gtest_main)
+target_compile_definitions(imra_structure_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../..")
 get_filename_component(IMRA_STRUCTURE_REPO_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 target_compile_definitions(imra_structure_tests PRIVATE
   IMRA_STRUCTURE_SHEAR_TABLE="${IMRA_STRUCTURE_REPO_ROOT}/decks/shear_law_table.dat")
@@ -34,4 +37,9 @@ if(IMRA_PYTHON3)
   add_test(NAME structure_shear_table_is_current
            COMMAND ${IMRA_PYTHON3} ${IMRA_STRUCTURE_REPO_ROOT}/tools/make_shear_table.py --check)
   set_tests_properties(structure_shear_table_is_current PROPERTIES LABELS "unit;structure")
+  # The explicit path's generated code must be what the sympy script writes.
+  add_test(NAME structure_explicit_operator_is_current
+           COMMAND ${IMRA_PYTHON3} ${IMRA_STRUCTURE_REPO_ROOT}/tools/generate_explicit_operator.py --check
+                   -o ${CMAKE_CURRENT_SOURCE_DIR}/explicit_operator_generated.hpp)
+  set_tests_properties(structure_explicit_operator_is_current PROPERTIES LABELS "unit;structure")
 endif()

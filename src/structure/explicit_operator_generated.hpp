@@ -15,12 +15,12 @@ void explicit_point_forces(const T* e, const double* c, T* f) {
   const T t1 = e[3]*e[4];
   const T t2 = c[6]*e[5];
   const T t3 = c[6]*e[1];
-  const T t4 = pow(e[1], 2);
+  const T t4 = (e[1]*e[1]);
   f[0] = c[7]*e[0];
-  f[1] = c[0]*e[1] + c[1]*e[3] + c[3]*t0 + c[4]*t1 + pow(e[2], 2)*t3 + e[2]*t2;
+  f[1] = c[0]*e[1] + c[1]*e[3] + c[3]*t0 + c[4]*t1 + (e[2]*e[2])*t3 + e[2]*t2;
   f[2] = c[6]*e[2]*t4 + c[7]*e[2] + e[1]*t2;
   f[3] = c[1]*e[1] + c[2]*e[3] + c[4]*t0 + c[5]*t1;
-  f[4] = (1.0/2.0)*c[3]*t4 + c[4]*e[1]*e[3] + (1.0/2.0)*c[5]*pow(e[3], 2);
+  f[4] = (1.0/2.0)*c[3]*t4 + c[4]*e[1]*e[3] + (1.0/2.0)*c[5]*(e[3]*e[3]);
   f[5] = e[2]*t3 + t2;
 }
 
@@ -38,14 +38,14 @@ inline void explicit_point_jacobian(const double* e, const double* c, double* J)
   J[4] = 0;
   J[5] = 0;
   J[6] = 0;
-  J[7] = c[0] + c[3]*e[4] + c[6]*pow(e[2], 2);
+  J[7] = c[0] + c[3]*e[4] + c[6]*(e[2]*e[2]);
   J[8] = t1;
   J[9] = t2;
   J[10] = t3;
   J[11] = t0;
   J[12] = 0;
   J[13] = t1;
-  J[14] = c[6]*pow(e[1], 2) + c[7];
+  J[14] = c[6]*(e[1]*e[1]) + c[7];
   J[15] = 0;
   J[16] = 0;
   J[17] = t4;
