@@ -11,6 +11,7 @@ add_library(imra_core
   deck/content_hash.cpp
   deck/deck_checker.cpp
   deck/model_builder.cpp
+  deck/structure_builder.cpp
   deck/plot_cards.cpp
   deck/plot_request_builder.cpp
   model/blade_properties.cpp
@@ -40,7 +41,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
 endif()
 # Figures from results (results -> plot::Figure), used by the app.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures/CMakeLists.txt)
+option(IMRA_WITH_FIGURES "Build the figures layer (src/figures)" ON)
+if(IMRA_WITH_FIGURES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures/CMakeLists.txt)
   add_subdirectory(figures)
 endif()
 

@@ -1,6 +1,8 @@
 #include "deck/model_builder.hpp"
 
+#include "deck/nondimensionalizer.hpp"
 #include "deck/plot_request_builder.hpp"
+#include "deck/structure_builder.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -19,28 +21,6 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Divides SI values by the reference scales (doc/theory/nondimensionalization.md).
-struct Nondimensionalizer {
-  double R = 1, W = 1, m0 = 1;
-  double scale(Dimension d) const {
-    switch (d) {
-      case Dimension::None:
-      case Dimension::Angle: return 1.0;
-      case Dimension::Length: return R;
-      case Dimension::Mass: return m0 * R;
-      case Dimension::MassPerLength: return m0;
-      case Dimension::MassInertia: return m0 * R * R * R;
-      case Dimension::Force: return m0 * W * W * R * R;
-      case Dimension::BendingStiffness: return m0 * W * W * R * R * R * R;
-      case Dimension::RotationalSpring: return m0 * W * W * R * R * R;
-      case Dimension::RotationalDamper: return m0 * W * R * R * R;
-      case Dimension::AngularVelocity: return W;
-      case Dimension::Density: return m0 / (R * R);
-    }
-    return 1.0;
-  }
-  double operator()(const Card& c, std::string_view f) const { return c.real(f) / scale(c[f].spec->dim); }
-};
 
 }  // namespace
 
@@ -237,6 +217,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
     ac.tune.push_back(tt);
   }
   build_plot_requests(deck, ac, diag);
+  build_structural_options(deck, nd, ac, diag);
   (void)fmt;
   if (diag.error_count() > errors_before) return std::nullopt;
   return ac;

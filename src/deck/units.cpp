@@ -45,6 +45,8 @@ double to_si_factor(UnitSystem u, Dimension d) {
     case Dimension::RotationalDamper: return F * L;
     case Dimension::AngularVelocity: return 1.0;
     case Dimension::Density: return M / (L * L * L);
+    case Dimension::Moment: return F * L;
+    case Dimension::ForcePerLength: return F / L;
   }
   return 1.0;
 }
@@ -65,6 +67,8 @@ std::string unit_label(UnitSystem u, Dimension d) {
     case Dimension::RotationalDamper: return si ? "N m s/rad" : "lbf ft s/rad";
     case Dimension::AngularVelocity: return "rad/s";
     case Dimension::Density: return si ? "kg/m^3" : "slug/ft^3";
+    case Dimension::Moment: return si ? "N m" : "lbf ft";
+    case Dimension::ForcePerLength: return si ? "N/m" : "lbf/ft";
     default: return "-";
   }
 }
@@ -83,6 +87,8 @@ std::string_view dimension_name(Dimension d) {
     case Dimension::RotationalDamper: return "moment*time/rad";
     case Dimension::AngularVelocity: return "angular velocity";
     case Dimension::Density: return "mass/length^3";
+    case Dimension::Moment: return "moment";
+    case Dimension::ForcePerLength: return "force/length";
   }
   return "?";
 }

@@ -24,6 +24,8 @@ enum class Dimension {
   RotationalDamper, // moment per (radian/s) = force * length * time
   AngularVelocity,  // rad/s
   Density,          // mass / length^3
+  Moment,           // force * length
+  ForcePerLength,   // distributed load
 };
 
 std::optional<UnitSystem> parse_unit_system(std::string_view s);

@@ -39,6 +39,7 @@ struct StaticLoadCase {
   double py = 0, pz = 0;
   bool rotating = false;
   int steps = 1;
+  bool compare_paths = false;  // also solve with the other two paths
 };
 
 }  // namespace imra::model

@@ -92,6 +92,24 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
   o << "  " << r.analysis.n_elements << " elements (Hermite cubic lag and flap, quadratic torsion), "
     << r.modes.matrices.mesh.n_dofs() << " dofs, " << r.modes.matrices.free_dofs.size() << " free\n";
   o << "  modal analysis at collective " << f("%.3f", r.analysis.modes.pitch * 180 / std::numbers::pi) << " deg\n";
+  {
+    const auto& so = r.analysis.structure;
+    const char* paths[] = {"explicit (moderate deflection, sympy-generated, analytic Jacobian available)",
+                           "semi-implicit (moderate deflection, numeric moments in Eq. 11)",
+                           "fully implicit (exact kinematics, section integrals, no ordering)"};
+    o << "  structural operator: " << paths[static_cast<int>(so.path)] << "; Jacobian "
+      << (so.jacobian == model::JacobianChoice::Automatic ? "AD"
+          : so.jacobian == model::JacobianChoice::FiniteDifference ? "FD"
+                                                                    : "analytic")
+      << "\n";
+    if (so.path == model::StructuralPathChoice::FullyImplicit) {
+      const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
+      o << "  section: " << shapes[static_cast<int>(so.section.shape)] << ", width " << so.section.width_ratio
+        << " chord" << (so.section.composite ? ", composite laminae, ply " + f("%.1f", so.section.ply_angle * 180 / std::numbers::pi) + " deg" : std::string())
+        << (so.section.warping ? ", bilinear warping" : "") << (so.section.shear_table ? ", tabulated shear law" : "")
+        << "; calibrated at each station to EIFLAP, EILAG, GJ\n";
+    }
+  }
 
   if (r.tuning) {
     heading(o, "5. TUNE (Ceres least squares on stiffness scale factors)");
@@ -136,7 +154,35 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
     }
   }
 
-  heading(o, "9. DIAGNOSTICS");
+  if (!r.statics.empty()) {
+    heading(o, "9. STATICS (nonlinear, Newton with the structural operator's Jacobian)");
+    o << "  nondimensional loads (forces / m0 Omega^2 R^2, moments / m0 Omega^2 R^3, distributed / m0 Omega^2 R);\n"
+         "  tip displacements v/R (in-plane), w/R (out of plane), phi (rad)\n";
+    int k = 0;
+    for (const auto& sc : r.statics) {
+      const auto& L = sc.loads;
+      o << "  case " << ++k << ": FY " << f("%.4g", L.tip_fy) << "  FZ " << f("%.4g", L.tip_fz) << "  MX "
+        << f("%.4g", L.tip_mx) << "  PY " << f("%.4g", L.py) << "  PZ " << f("%.4g", L.pz)
+        << (L.rotating ? "  rotating" : "  not rotating") << ", " << L.steps << " load step(s)\n";
+      o << "    path             iterations       tip v/R        tip w/R      tip phi  rel. diff. to " << sc.result.path
+        << "\n";
+      auto row = [&](const solve::StaticResult& s) {
+        const double dn = std::sqrt(std::pow(s.tip_v - sc.result.tip_v, 2) + std::pow(s.tip_w - sc.result.tip_w, 2) +
+                                    std::pow(s.tip_phi - sc.result.tip_phi, 2));
+        const double n = std::sqrt(std::pow(sc.result.tip_v, 2) + std::pow(sc.result.tip_w, 2) + std::pow(sc.result.tip_phi, 2));
+        o << "    " << pad(s.path, 16) << f("%6.0f", static_cast<double>(s.history.size())) << "     " << f("%14.7e", s.tip_v)
+          << " " << f("%14.7e", s.tip_w) << " " << f("%12.5e", s.tip_phi) << "  " << f("%.3e", n > 0 ? dn / n : 0.0)
+          << "\n";
+      };
+      row(sc.result);
+      for (const auto& s : sc.others) row(s);
+      o << "    Newton history (" << sc.result.path << "): ";
+      for (const auto& h : sc.result.history) o << f("%.1e", h.residual) << " ";
+      o << "\n";
+    }
+  }
+
+  heading(o, "10. DIAGNOSTICS");
   if (diag.all().empty()) o << "  none\n";
   for (const auto& d : diag.all()) o << "  " << deck::format_diagnostic(d);
   o << "\nend of listing\n";

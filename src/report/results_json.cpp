@@ -113,6 +113,36 @@ json results_json(const CaseResults& r) {
     }
     j["fan_plot"] = {{"speed_ratio", r.fan->speed_ratio}, {"curves", curves}};
   }
+  const char* paths[] = {"explicit", "semi-implicit", "fully implicit"};
+  j["structural_operator"] = {{"path", paths[static_cast<int>(r.analysis.structure.path)]},
+                              {"jacobian", r.analysis.structure.jacobian == model::JacobianChoice::Automatic ? "AD"
+                                           : r.analysis.structure.jacobian == model::JacobianChoice::FiniteDifference
+                                               ? "FD"
+                                               : "analytic"}};
+  if (!r.statics.empty()) {
+    json st = json::array();
+    auto one = [&](const solve::StaticResult& s) {
+      json h = json::array();
+      for (const auto& it : s.history) h.push_back({{"step", it.step}, {"iteration", it.iteration}, {"residual", it.residual}});
+      json o = {{"path", s.path}, {"converged", s.converged}, {"tip", {{"v", s.tip_v}, {"w", s.tip_w}, {"phi", s.tip_phi}}},
+                {"history", h}};
+      if (rm.scales.dimensional)
+        o["tip_dimensional"] = {{"v_m", s.tip_v * rm.scales.radius}, {"w_m", s.tip_w * rm.scales.radius},
+                                {"phi_deg", s.tip_phi * 180.0 / std::numbers::pi}};
+      return o;
+    };
+    for (const auto& sc : r.statics) {
+      json c = {{"loads",
+                 {{"tip_fy", sc.loads.tip_fy}, {"tip_fz", sc.loads.tip_fz}, {"tip_mx", sc.loads.tip_mx},
+                  {"py", sc.loads.py}, {"pz", sc.loads.pz}, {"rotating", sc.loads.rotating}, {"steps", sc.loads.steps}}},
+                {"result", one(sc.result)}};
+      json others = json::array();
+      for (const auto& o : sc.others) others.push_back(one(o));
+      if (!sc.others.empty()) c["other_paths"] = others;
+      st.push_back(c);
+    }
+    j["statics"] = st;
+  }
   j["status"] = "ok";
   return j;
 }

@@ -52,6 +52,28 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
   } catch (const std::runtime_error& e) {
     throw SolverFailure(e.what());
   }
+  for (const auto& L : ac.statics) {
+    CaseResults::StaticCase sc{L, solve::solve_static(ac.rotor, ac.n_elements, ac.structure, ac.modes.pitch, L), {}};
+    auto fail = [&](const solve::StaticResult& s) {
+      std::ostringstream o;
+      o << "static solution (" << s.path << " path) did not converge to ||R||/||P|| < " << solve::kStaticTolerance
+        << "\n  step  iteration  ||R||/||P||\n";
+      for (const auto& h : s.history) o << "  " << h.step << "  " << h.iteration << "  " << h.residual << "\n";
+      throw SolverFailure(o.str());
+    };
+    if (!sc.result.converged) fail(sc.result);
+    if (L.compare_paths)
+      for (auto p : {model::StructuralPathChoice::Explicit, model::StructuralPathChoice::SemiImplicit,
+                     model::StructuralPathChoice::FullyImplicit}) {
+        if (p == ac.structure.path) continue;
+        model::StructuralOptions o = ac.structure;
+        o.path = p;
+        if (o.jacobian == model::JacobianChoice::Analytic) o.jacobian = model::JacobianChoice::Automatic;
+        sc.others.push_back(solve::solve_static(ac.rotor, ac.n_elements, o, ac.modes.pitch, L));
+        if (!sc.others.back().converged) fail(sc.others.back());
+      }
+    r.statics.push_back(std::move(sc));
+  }
   if (ac.fan.requested)
     r.fan = fem::fan_plot(ac.rotor, ac.n_elements, ac.modes.pitch, ac.fan, ac.modes.n_print);
   r.analysis = std::move(ac);

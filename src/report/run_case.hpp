@@ -13,6 +13,7 @@
 #include "fem/rotating_modes.hpp"
 #include "model/analysis_case.hpp"
 #include "solve/frequency_tuning.hpp"
+#include "solve/static_solution.hpp"
 
 namespace imra::report {
 
@@ -34,6 +35,12 @@ struct CaseResults {
   fem::ModalSolution modes;
   std::vector<int> basis;
   std::optional<fem::FanPlotData> fan;
+  struct StaticCase {
+    model::StaticLoadCase loads;
+    solve::StaticResult result;                // with the deck's structural path
+    std::vector<solve::StaticResult> others;   // COMPARE YES: the other two paths
+  };
+  std::vector<StaticCase> statics;
 };
 
 class SolverFailure : public std::runtime_error {

@@ -1,0 +1,89 @@
+#include "deck/structure_builder.hpp"
+
+namespace imra::deck {
+
+void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, model::AnalysisCase& ac,
+                              Diagnostics& diag) {
+  model::StructuralOptions& o = ac.structure;
+  if (const Card* c = deck.first("STRUCT")) {
+    const std::string& p = c->text("PATH");
+    o.path = p == "EXPLICIT" ? model::StructuralPathChoice::Explicit
+             : p == "SEMIIMP" ? model::StructuralPathChoice::SemiImplicit
+                              : model::StructuralPathChoice::FullyImplicit;
+    const std::string& j = c->text("JACOBIAN");
+    o.jacobian = j == "FD" ? model::JacobianChoice::FiniteDifference
+                 : j == "ANALYTIC" ? model::JacobianChoice::Analytic
+                                   : model::JacobianChoice::Automatic;
+    if (c->has("FDSTEP")) o.fd_step = c->real("FDSTEP");
+    if (o.jacobian == model::JacobianChoice::Analytic && o.path != model::StructuralPathChoice::Explicit)
+      diag.error((*c)["JACOBIAN"].where,
+                 c->describe("JACOBIAN") + " = ANALYTIC is available for PATH = EXPLICIT only (use AD or FD)",
+                 (*c)["JACOBIAN"].width);
+    if (c->has("FDSTEP") && o.jacobian != model::JacobianChoice::FiniteDifference)
+      diag.warning((*c)["FDSTEP"].where, c->describe("FDSTEP") + " is ignored unless JACOBIAN = FD",
+                   (*c)["FDSTEP"].width);
+  }
+  model::SectionChoice& s = o.section;
+  if (const Card* c = deck.first("SECTION")) {
+    const std::string& shape = c->text("SHAPE");
+    s.shape = shape == "BOX" ? model::SectionChoice::Shape::Box
+              : shape == "ELLIPSE" ? model::SectionChoice::Shape::Ellipse
+                                   : model::SectionChoice::Shape::Rectangle;
+    s.width_ratio = c->real("WIDTH");
+    s.t1_ratio = c->real("T1");
+    s.t2_ratio = c->real("T2");
+    s.composite = c->text("LAYUP") == "COMP";
+    s.ply_angle = c->real("PLY");
+    s.warping = c->text("WARPING") == "BILINEAR";
+    const bool table = c->text("SHEAR") == "TABLE";
+    auto only = [&](bool ok, const char* field, const std::string& rule) {
+      if (!ok) diag.error((*c)[field].where, c->describe(field) + " = " + c->text(field) + " " + rule, (*c)[field].width);
+    };
+    only(!s.composite || s.shape == model::SectionChoice::Shape::Box, "LAYUP", "needs SHAPE = BOX");
+    only(!s.warping || s.shape == model::SectionChoice::Shape::Box, "WARPING", "needs SHAPE = BOX");
+    only(!table || s.shape == model::SectionChoice::Shape::Rectangle, "SHEAR", "needs SHAPE = RECT");
+    if ((*c)["PLY"].given && !s.composite)
+      diag.warning((*c)["PLY"].where, c->describe("PLY") + " is ignored unless LAYUP = COMP", (*c)["PLY"].width);
+    if (s.composite) {
+      const Card* m = deck.first("COMPMAT");
+      if (!m) diag.error(c->where, "SECTION LAYUP = COMP needs a COMPMAT card (lamina properties)", 7);
+      else s.e1 = m->real("E1"), s.e2 = m->real("E2"), s.g12 = m->real("G12"), s.nu12 = m->real("NU12");
+    }
+    auto points = deck.all("SHEARTB");
+    if (table) {
+      if (points.size() < 2) diag.error(c->where, "SECTION SHEAR = TABLE needs at least two SHEARTB cards", 7);
+      std::vector<std::pair<double, double>> t;
+      for (size_t i = 0; i < points.size(); ++i) {
+        const Card& k = *points[i];
+        if (i > 0 && !(k.real("STRAIN") > points[i - 1]->real("STRAIN")))
+          diag.error(k["STRAIN"].where, k.describe("STRAIN") + " = " + k.text("STRAIN") +
+                                            " is not greater than the previous point's: strains must increase",
+                     k["STRAIN"].width);
+        t.emplace_back(k.real("STRAIN"), k.real("STRESS"));
+      }
+      if (!t.empty() && t.front().first == 0.0) t.erase(t.begin());  // the law starts at the origin
+      s.shear_table = t;
+    } else if (!points.empty()) {
+      diag.warning(points.front()->where, "SHEARTB cards are ignored unless SECTION SHEAR = TABLE", 7);
+    }
+  }
+  if (o.path != model::StructuralPathChoice::FullyImplicit && deck.first("SECTION"))
+    diag.warning(deck.first("SECTION")->where, "the SECTION card is used by STRUCT PATH = IMPLICIT only", 7);
+
+  for (const Card* c : deck.all("STATIC")) {
+    model::StaticLoadCase L;
+    L.tip_fy = nd(*c, "FY");
+    L.tip_fz = nd(*c, "FZ");
+    L.tip_mx = nd(*c, "MX");
+    L.py = nd(*c, "PY");
+    L.pz = nd(*c, "PZ");
+    L.rotating = c->text("ROTATE") == "YES";
+    L.steps = static_cast<int>(c->integer("NSTEP"));
+    L.compare_paths = c->text("COMPARE") == "YES";
+    if (L.tip_fy == 0 && L.tip_fz == 0 && L.tip_mx == 0 && L.py == 0 && L.pz == 0)
+      diag.error(c->where, "STATIC card has no load (FY, FZ, MX, PY and PZ are all zero)", 6);
+    ac.statics.push_back(L);
+  }
+}
+
+}  // namespace imra::deck
