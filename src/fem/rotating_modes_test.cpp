@@ -6,21 +6,19 @@
 #include <numbers>
 
 #include "fem/centrifugal_tension.hpp"
+#include "model/uniform_rotor.hpp"
 
 namespace imra::fem {
 
 namespace {
 model::RotorModel uniform_blade(double ei_flap, double ei_lag, double gj, double km2 = 0.025) {
-  model::RotorModel r;
   model::SectionProperties p;
-  p.mass = 1.0;
   p.ei_flap = ei_flap;
   p.ei_lag = ei_lag;
   p.gj = gj;
   p.km2 = km2;
   p.chord = 0.055;
-  r.blade = model::BladeProperties({{0.0, p}, {1.0, p}});
-  return r;
+  return model::uniform_rotor(p);
 }
 
 // Root of f in [a, b] by bisection (an independent solver for frequency equations).

@@ -11,6 +11,16 @@ namespace imra::model {
 
 enum class TunedStiffness { EiFlap, EiLag, Gj };
 
+// The TUNE card's name of a tuned stiffness.
+inline const char* tuned_stiffness_name(TunedStiffness p) {
+  switch (p) {
+    case TunedStiffness::EiFlap: return "EIFLAP";
+    case TunedStiffness::EiLag: return "EILAG";
+    case TunedStiffness::Gj: return "GJ";
+  }
+  return "?";
+}
+
 struct TuneTarget {
   std::string mode_label;   // "FLAP1", "LAG2", "TORS1"
   double target = 0.0;      // per rev

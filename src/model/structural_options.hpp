@@ -10,6 +10,23 @@ namespace imra::model {
 enum class StructuralPathChoice { Explicit, SemiImplicit, FullyImplicit };
 enum class JacobianChoice { Automatic, FiniteDifference, Analytic };
 
+inline const char* path_choice_name(StructuralPathChoice p) {
+  switch (p) {
+    case StructuralPathChoice::Explicit: return "explicit";
+    case StructuralPathChoice::SemiImplicit: return "semi-implicit";
+    case StructuralPathChoice::FullyImplicit: return "fully implicit";
+  }
+  return "?";
+}
+inline const char* jacobian_choice_name(JacobianChoice j) {
+  switch (j) {
+    case JacobianChoice::Automatic: return "AD";
+    case JacobianChoice::FiniteDifference: return "FD";
+    case JacobianChoice::Analytic: return "analytic";
+  }
+  return "?";
+}
+
 // The cross section of the fully implicit path, calibrated at every station to
 // the station's EI_flap, EI_lag and GJ (doc/theory/structural-operator.md).
 struct SectionChoice {

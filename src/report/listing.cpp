@@ -28,14 +28,6 @@ void heading(std::ostringstream& o, const std::string& h) {
   o << "\n" << h << "\n" << std::string(h.size(), '-') << "\n";
 }
 
-const char* param_name(model::TunedStiffness p) {
-  switch (p) {
-    case model::TunedStiffness::EiFlap: return "EIFLAP";
-    case model::TunedStiffness::EiLag: return "EILAG";
-    case model::TunedStiffness::Gj: return "GJ";
-  }
-  return "?";
-}
 
 }  // namespace
 
@@ -98,10 +90,7 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
                            "semi-implicit (moderate deflection, numeric moments in Eq. 11)",
                            "fully implicit (exact kinematics, section integrals, no ordering)"};
     o << "  structural operator: " << paths[static_cast<int>(so.path)] << "; Jacobian "
-      << (so.jacobian == model::JacobianChoice::Automatic ? "AD"
-          : so.jacobian == model::JacobianChoice::FiniteDifference ? "FD"
-                                                                    : "analytic")
-      << "\n";
+      << model::jacobian_choice_name(so.jacobian) << "\n";
     if (so.path == model::StructuralPathChoice::FullyImplicit) {
       const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
       o << "  section: " << shapes[static_cast<int>(so.section.shape)] << ", width " << so.section.width_ratio
@@ -119,7 +108,7 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
     o << "  mode    param    target      reached       factor\n";
     for (size_t i = 0; i < r.analysis.tune.size(); ++i) {
       const auto& t = r.analysis.tune[i];
-      o << "  " << pad(t.mode_label, 8) << pad(param_name(t.param), 8) << f("%9.5f", t.target) << "  "
+      o << "  " << pad(t.mode_label, 8) << pad(model::tuned_stiffness_name(t.param), 8) << f("%9.5f", t.target) << "  "
         << f("%11.8f", r.tuning->frequencies[i]) << "  " << f("%11.6f", r.tuning->factors[i]) << "\n";
     }
     o << "  stations after tuning: EIFLAP, EILAG, GJ multiplied by the factors above\n";

@@ -25,14 +25,6 @@ json shape_json(const fem::BladeMesh& mesh, const Eigen::VectorXd& q) {
   return {{"x", x}, {"v", v}, {"w", w}, {"phi", p}};
 }
 
-const char* param_name(model::TunedStiffness p) {
-  switch (p) {
-    case model::TunedStiffness::EiFlap: return "EIFLAP";
-    case model::TunedStiffness::EiLag: return "EILAG";
-    case model::TunedStiffness::Gj: return "GJ";
-  }
-  return "?";
-}
 }  // namespace
 
 std::vector<int> reported_modes(const CaseResults& r) {
@@ -73,7 +65,7 @@ json results_json(const CaseResults& r) {
     for (size_t i = 0; i < r.analysis.tune.size(); ++i) {
       const auto& t = r.analysis.tune[i];
       cards.push_back({{"mode", t.mode_label},
-                       {"param", param_name(t.param)},
+                       {"param", model::tuned_stiffness_name(t.param)},
                        {"target_per_rev", t.target},
                        {"factor", r.tuning->factors[i]},
                        {"frequency_per_rev", number(r.tuning->frequencies[i])}});
@@ -113,12 +105,8 @@ json results_json(const CaseResults& r) {
     }
     j["fan_plot"] = {{"speed_ratio", r.fan->speed_ratio}, {"curves", curves}};
   }
-  const char* paths[] = {"explicit", "semi-implicit", "fully implicit"};
-  j["structural_operator"] = {{"path", paths[static_cast<int>(r.analysis.structure.path)]},
-                              {"jacobian", r.analysis.structure.jacobian == model::JacobianChoice::Automatic ? "AD"
-                                           : r.analysis.structure.jacobian == model::JacobianChoice::FiniteDifference
-                                               ? "FD"
-                                               : "analytic"}};
+  j["structural_operator"] = {{"path", model::path_choice_name(r.analysis.structure.path)},
+                              {"jacobian", model::jacobian_choice_name(r.analysis.structure.jacobian)}};
   if (!r.statics.empty()) {
     json st = json::array();
     auto one = [&](const solve::StaticResult& s) {

@@ -3,20 +3,18 @@
 #include <gtest/gtest.h>
 
 #include "fem/rotating_modes.hpp"
+#include "model/uniform_rotor.hpp"
 
 namespace imra::solve {
 
 namespace {
 model::RotorModel blade() {
-  model::RotorModel r;
   model::SectionProperties p;
-  p.mass = 1.0;
   p.ei_flap = 0.008;
   p.ei_lag = 0.04;
   p.gj = 0.002;
   p.km2 = 0.025;
-  r.blade = model::BladeProperties({{0.0, p}, {1.0, p}});
-  return r;
+  return model::uniform_rotor(p);
 }
 }  // namespace
 
