@@ -42,6 +42,10 @@ class BladeStructuralOperator {
   Eigen::VectorXd modal_loads(const Eigen::MatrixXd& phi_free, const Eigen::VectorXd& y) const;
   Eigen::MatrixXd modal_jacobian(const Eigen::MatrixXd& phi_free, const Eigen::VectorXd& y) const;
 
+  // The quadrature data of every element (what the element operators integrate).
+  const std::vector<ElementGeometry>& element_geometry() const { return elements_; }
+  const ElementStructuralOperator& element_operator() const { return *op_; }
+
   // The sections the fully implicit path uses (one per distinct station stiffness).
   const std::vector<std::unique_ptr<SectionModel>>& sections() const { return sections_; }
 

@@ -1,0 +1,21 @@
+# Google Benchmark timings of the structural operator (issue 3 section 6).
+# Built only on request: `make bench` (cmake --build <dir> --target benchmarks);
+# the executables land in the runtime output directory (<build>/bin).
+# They are deliberately NOT CTest tests: speed is measured by benchmarks,
+# never by timed tests. See doc/benchmarks.md.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found (Debian: libbenchmark-dev): benchmarks not built")
+  return()
+endif()
+
+set(IMRA_BENCHMARKS
+  imra_bench_structure   # structural_operator_bench.cpp
+)
+
+add_executable(imra_bench_structure EXCLUDE_FROM_ALL structural_operator_bench.cpp)
+target_link_libraries(imra_bench_structure PRIVATE imra_core benchmark::benchmark)
+target_compile_definitions(imra_bench_structure PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_custom_target(benchmarks DEPENDS ${IMRA_BENCHMARKS}
+                  COMMENT "Benchmarks built in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
