@@ -18,9 +18,12 @@ constexpr int poly_index(int p, int q) {
   return d * (d + 1) / 2 + q;
 }
 
-template <typename T>
+// D is the highest degree the polynomial can hold (products must stay within
+// it); the coefficient array is sized for it, so low-degree uses stay small.
+template <typename T, int D = kPolyDegree>
 struct SectionPolynomial {
-  std::array<T, kPolyTerms> c{};
+  static constexpr int kTerms = (D + 1) * (D + 2) / 2;
+  std::array<T, kTerms> c{};
   int degree = 0;  // highest total degree present
 
   SectionPolynomial() { c.fill(T(0.0)); }
@@ -48,29 +51,29 @@ struct SectionPolynomial {
   }
 };
 
-template <typename T>
-SectionPolynomial<T> operator+(SectionPolynomial<T> a, const SectionPolynomial<T>& b) {
+template <typename T, int D>
+SectionPolynomial<T, D> operator+(SectionPolynomial<T, D> a, const SectionPolynomial<T, D>& b) {
   const int n = (std::max(a.degree, b.degree) + 1) * (std::max(a.degree, b.degree) + 2) / 2;
   for (int i = 0; i < n; ++i) a.c[static_cast<size_t>(i)] += b.c[static_cast<size_t>(i)];
   a.degree = std::max(a.degree, b.degree);
   return a;
 }
-template <typename T>
-SectionPolynomial<T> operator-(SectionPolynomial<T> a, const SectionPolynomial<T>& b) {
+template <typename T, int D>
+SectionPolynomial<T, D> operator-(SectionPolynomial<T, D> a, const SectionPolynomial<T, D>& b) {
   const int n = (std::max(a.degree, b.degree) + 1) * (std::max(a.degree, b.degree) + 2) / 2;
   for (int i = 0; i < n; ++i) a.c[static_cast<size_t>(i)] -= b.c[static_cast<size_t>(i)];
   a.degree = std::max(a.degree, b.degree);
   return a;
 }
-template <typename T, typename S>
-SectionPolynomial<T> operator*(const S& s, SectionPolynomial<T> a) {
+template <typename T, int D, typename S>
+SectionPolynomial<T, D> operator*(const S& s, SectionPolynomial<T, D> a) {
   const int n = (a.degree + 1) * (a.degree + 2) / 2;
   for (int i = 0; i < n; ++i) a.c[static_cast<size_t>(i)] = a.c[static_cast<size_t>(i)] * s;
   return a;
 }
-template <typename T>
-SectionPolynomial<T> operator*(const SectionPolynomial<T>& a, const SectionPolynomial<T>& b) {
-  SectionPolynomial<T> r;
+template <typename T, int D>
+SectionPolynomial<T, D> operator*(const SectionPolynomial<T, D>& a, const SectionPolynomial<T, D>& b) {
+  SectionPolynomial<T, D> r;
   r.degree = a.degree + b.degree;  // callers stay within kPolyDegree
   for (int da = 0; da <= a.degree; ++da)
     for (int qa = 0; qa <= da; ++qa) {
@@ -83,8 +86,8 @@ SectionPolynomial<T> operator*(const SectionPolynomial<T>& a, const SectionPolyn
 }
 
 // Exact integral given moments[poly_index(p, q)] = int y0^p z0^q dA (times a modulus).
-template <typename T>
-T integrate(const SectionPolynomial<T>& a, const std::array<double, kPolyTerms>& moments) {
+template <typename T, int D>
+T integrate(const SectionPolynomial<T, D>& a, const std::array<double, kPolyTerms>& moments) {
   T s = T(0.0);
   const int n = (a.degree + 1) * (a.degree + 2) / 2;
   for (int i = 0; i < n; ++i) s += a.c[static_cast<size_t>(i)] * moments[static_cast<size_t>(i)];

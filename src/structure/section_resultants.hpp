@@ -18,9 +18,11 @@
 
 namespace imra::structure {
 
-template <typename T>
-std::array<T, 4> section_resultants(const SectionModel& sec, const GeneralizedStrains<T>& g, const GeometricPitch& p) {
-  using P = SectionPolynomial<T>;
+// D = 8 with warping (integrands up to degree 8), 4 without (degree 4).
+template <typename T, int Degree>
+std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const GeneralizedStrains<T>& g,
+                                              const GeometricPitch& p) {
+  using P = SectionPolynomial<T, Degree>;
   const double beta = sec.warping_beta();
   const bool warp = beta != 0.0;
   const T dtau = g.tau - T(p.theta_x);
@@ -83,6 +85,12 @@ std::array<T, 4> section_resultants(const SectionModel& sec, const GeneralizedSt
     }
   }
   return S;
+}
+
+template <typename T>
+std::array<T, 4> section_resultants(const SectionModel& sec, const GeneralizedStrains<T>& g, const GeometricPitch& p) {
+  if (sec.warping_beta() != 0.0) return section_resultants_of_degree<T, 8>(sec, g, p);
+  return section_resultants_of_degree<T, 4>(sec, g, p);
 }
 
 }  // namespace imra::structure
