@@ -37,22 +37,92 @@ void ElementStructuralOperator::analytic_jacobian(const ElementGeometry&, const 
   throw std::logic_error("analytic Jacobian is available for the explicit path only");
 }
 
+void ElementStructuralOperator::jet_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const {
+  ElementJet qj[kElementDofs], Fj[kElementDofs];
+  for (int i = 0; i < kElementDofs; ++i) qj[i] = ElementJet(q[i], i);
+  loads(g, qj, Fj);
+  for (int i = 0; i < kElementDofs; ++i) {
+    F[i] = Fj[i].a;
+    for (int j = 0; j < kElementDofs; ++j) K[i * kElementDofs + j] = Fj[i].v[j];
+  }
+}
+
+void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) {
+  using D1 = Dual<double, kLocalVars>;
+  using D2 = Dual<D1, kLocalVars>;
+  using J4 = ceres::Jet<double, 4>;
+  constexpr int n = kElementDofs, m = kLocalVars;
+  for (int i = 0; i < n; ++i) F[i] = 0.0;
+  for (int i = 0; i < n * n; ++i) K[i] = 0.0;
+  for (const OperatorPoint& p : g.points) {
+    LocalKinematics<D2> ed;
+    LocalKinematics<double> e{};
+    for (int k = 0; k < m; ++k) {
+      double s = 0.0;
+      for (int i = 0; i < n; ++i) s += p.B[k][i] * q[i];
+      e[k] = s;
+      D2 d(D1::variable(s, k));
+      d.v[static_cast<size_t>(k)] = D1(1.0);
+      ed[k] = d;
+    }
+    const GeneralizedStrains<D2> g2 = exact_generalized_strains(ed, p.pitch);
+    const D2* gs[4] = {&g2.kappa_y, &g2.kappa_z, &g2.tau, &g2.tau_x};
+    double dg[4][m], d2g[4][m][m];
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < m; ++k) {
+        dg[j][k] = gs[j]->v[static_cast<size_t>(k)].a;
+        for (int l = 0; l < m; ++l) d2g[j][k][l] = gs[j]->v[static_cast<size_t>(k)].v[static_cast<size_t>(l)];
+      }
+    const GeneralizedStrains<J4> gj{J4(gs[0]->a.a, 0), J4(gs[1]->a.a, 1), J4(gs[2]->a.a, 2), J4(gs[3]->a.a, 3)};
+    const std::array<J4, 4> S = section_resultants(*p.section, gj, p.pitch);
+    double f[m], H[m][m];
+    for (int k = 0; k < m; ++k) {
+      f[k] = 0.0;
+      for (int j = 0; j < 4; ++j) f[k] += S[j].a * dg[j][k];
+    }
+    f[kVx] += p.tension * e[kVx];
+    f[kWx] += p.tension * e[kWx];
+    double Cdg[4][m];  // C dg: sum_l C_jl dg_l
+    for (int j = 0; j < 4; ++j)
+      for (int k = 0; k < m; ++k) {
+        Cdg[j][k] = 0.0;
+        for (int l = 0; l < 4; ++l) Cdg[j][k] += S[j].v[l] * dg[l][k];
+      }
+    for (int k = 0; k < m; ++k)
+      for (int l = 0; l < m; ++l) {
+        double h = 0.0;
+        for (int j = 0; j < 4; ++j) h += dg[j][k] * Cdg[j][l] + S[j].a * d2g[j][k][l];
+        H[k][l] = h;
+      }
+    H[kVx][kVx] += p.tension;
+    H[kWx][kWx] += p.tension;
+    // F += w B^T f,  K += w B^T H B
+    double HB[m][n];
+    for (int k = 0; k < m; ++k)
+      for (int j = 0; j < n; ++j) {
+        double s = 0.0;
+        for (int l = 0; l < m; ++l) s += H[k][l] * p.B[l][j];
+        HB[k][j] = s;
+      }
+    for (int k = 0; k < m; ++k)
+      for (int i = 0; i < n; ++i) {
+        const double b = p.weight * p.B[k][i];
+        if (b == 0.0) continue;
+        F[i] += b * f[k];
+        for (int j = 0; j < n; ++j) K[i * n + j] += b * HB[k][j];
+      }
+  }
+}
+
 void ElementStructuralOperator::loads_and_jacobian(const ElementGeometry& g, const double* q, double* F, double* K,
                                                    JacobianMethod m, double fd_step) const {
   switch (m) {
     case JacobianMethod::Analytic:
       analytic_jacobian(g, q, F, K);
       return;
-    case JacobianMethod::Automatic: {
-      ElementJet qj[kElementDofs], Fj[kElementDofs];
-      for (int i = 0; i < kElementDofs; ++i) qj[i] = ElementJet(q[i], i);
-      loads(g, qj, Fj);
-      for (int i = 0; i < kElementDofs; ++i) {
-        F[i] = Fj[i].a;
-        for (int j = 0; j < kElementDofs; ++j) K[i * kElementDofs + j] = Fj[i].v[j];
-      }
+    case JacobianMethod::Automatic:
+      automatic_jacobian(g, q, F, K);
       return;
-    }
     case JacobianMethod::FiniteDifference: {
       const double s = fd_step > 0 ? fd_step : default_fd_step();
       loads(g, q, F);
@@ -98,6 +168,10 @@ class PathOperator final : public ElementStructuralOperator {
   }
 
  protected:
+  void automatic_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const override {
+    if constexpr (P == StructuralPath::FullyImplicit) fully_implicit_structured_jacobian(g, q, F, K);
+    else jet_jacobian(g, q, F, K);
+  }
   void analytic_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const override {
     if constexpr (P != StructuralPath::Explicit) {
       ElementStructuralOperator::analytic_jacobian(g, q, F, K);

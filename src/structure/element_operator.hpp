@@ -148,10 +148,23 @@ class ElementStructuralOperator {
                           double fd_step = 0.0) const;
   // Whether `m` is available for this path.
   virtual bool supports(JacobianMethod m) const { return m != JacobianMethod::Analytic; }
+  // The Jacobian by forward AD through the whole element (Jet over the 11 dofs):
+  // the reference every faster exact route is checked against.
+  void jet_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const;
 
  protected:
   virtual void analytic_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const;
+  // Exact AD Jacobian; paths may override with a cheaper exact route.
+  virtual void automatic_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) const {
+    jet_jacobian(g, q, F, K);
+  }
 };
+
+// Fully implicit element loads and exact tangent by the structured route:
+// per point, g and its first and second derivatives with respect to the local
+// variables (a nested dual), the section resultants and their tangent dSigma/dg
+// (a 4-direction Jet), then K = int B^T [dg^T C dg + Sigma . d2g] B dx in doubles.
+void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* q, double* F, double* K);
 
 std::unique_ptr<ElementStructuralOperator> make_structural_operator(StructuralPath path);
 

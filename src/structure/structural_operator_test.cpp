@@ -13,6 +13,7 @@
 #include "structure/blade_structural_operator.hpp"
 #include "structure/coordinate_transformation.hpp"
 #include "structure/curvatures_and_twist.hpp"
+#include "structure/composite_lamina.hpp"
 #include "structure/generalized_strains.hpp"
 
 namespace imra::structure {
@@ -120,6 +121,41 @@ TEST(StructuralOperator, ExplicitEqualsSemiImplicitAndJacobiansAgree) {
     EXPECT_LT(rel(Ka, Kd), 1e-10) << eps;
     EXPECT_LT(rel(Kf, Ka), 1e-5) << eps;
     EXPECT_LT(rel(si.jacobian(q, JacobianMethod::Automatic), Ka), 1e-10) << eps;
+  }
+}
+
+// The structured exact Jacobian of the fully implicit path equals the brute-force
+// Jet through the whole element to round-off, for every section variant.
+TEST(StructuralOperator, FullyImplicitStructuredJacobianEqualsJet) {
+  const model::RotorModel r = baseline(-8.0 * std::numbers::pi / 180);
+  for (int variant = 0; variant < 3; ++variant) {
+    model::StructuralOptions o = options(model::StructuralPathChoice::FullyImplicit);
+    if (variant > 0) {
+      o.section.shape = model::SectionChoice::Shape::Box;
+      o.section.composite = true;
+      const LaminaProperties L = t300_5208();
+      o.section.e1 = L.E1, o.section.e2 = L.E2, o.section.g12 = L.G12, o.section.nu12 = L.nu12;
+      o.section.ply_angle = 0.5;
+      o.section.warping = variant == 2;
+    }
+    const BladeStructuralOperator fi(r, 4, o, 0.15);
+    const Eigen::VectorXd qf = shape(fi.matrices(), 0.2);
+    for (size_t e = 0; e < fi.element_geometry().size(); ++e) {
+      double q[kElementDofs], F1[kElementDofs], F2[kElementDofs], K1[kElementDofs * kElementDofs],
+          K2[kElementDofs * kElementDofs];
+      const auto dofs = fi.matrices().mesh.element_dofs(static_cast<int>(e));
+      for (int i = 0; i < kElementDofs; ++i) {
+        const int rdx = fi.matrices().reduced_of[static_cast<size_t>(dofs[i])];
+        q[i] = rdx >= 0 ? qf[rdx] : 0.0;
+      }
+      fi.element_operator().loads_and_jacobian(fi.element_geometry()[e], q, F1, K1, JacobianMethod::Automatic);
+      fi.element_operator().jet_jacobian(fi.element_geometry()[e], q, F2, K2);
+      double kn = 0, dk = 0, fn = 0, df = 0;
+      for (int i = 0; i < kElementDofs * kElementDofs; ++i) kn += K2[i] * K2[i], dk += (K1[i] - K2[i]) * (K1[i] - K2[i]);
+      for (int i = 0; i < kElementDofs; ++i) fn += F2[i] * F2[i], df += (F1[i] - F2[i]) * (F1[i] - F2[i]);
+      EXPECT_LT(std::sqrt(dk / kn), 1e-12) << "variant " << variant << " element " << e;
+      EXPECT_LT(std::sqrt(df / fn), 1e-13) << "variant " << variant << " element " << e;
+    }
   }
 }
 
