@@ -20,9 +20,14 @@ foreach(case_dir ${IMRA_CASES})
   file(STRINGS ${case_dir}/case.txt label_line REGEX "^labels")
   string(REGEX REPLACE "^labels[ \t]+" "" labels "${label_line}")
   string(REGEX REPLACE "[ \t]+" ";" labels "${labels}")
+  # The case's results are kept as results/<deck stem>.json (the name `imra run` gives them), for the figures.
+  file(STRINGS ${case_dir}/case.txt deck_line REGEX "^deck")
+  string(REGEX REPLACE "^deck[ \t]+" "" deck_file "${deck_line}")
+  get_filename_component(deck_stem "${deck_file}" NAME_WE)
   add_test(NAME validation.${case}
            COMMAND imra-validate ${case_dir} --reference ${CMAKE_SOURCE_DIR}/reference
-                   --report ${IMRA_VALIDATION_OUT}/cases/${case}.md)
+                   --report ${IMRA_VALIDATION_OUT}/cases/${case}.md
+                   --results ${IMRA_VALIDATION_OUT}/results/${deck_stem}.json)
   set_tests_properties(validation.${case} PROPERTIES LABELS "validation;${labels}")
   list(APPEND IMRA_CASE_TESTS validation.${case})
 endforeach()
@@ -48,3 +53,4 @@ add_test(NAME validation.report
          COMMAND ${CMAKE_COMMAND} -DOUT=${IMRA_VALIDATION_OUT} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report.cmake)
 set_tests_properties(validation.report PROPERTIES LABELS "validation;report" DEPENDS "${IMRA_CASE_TESTS}")
+include(${CMAKE_CURRENT_SOURCE_DIR}/figures.cmake)

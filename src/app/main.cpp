@@ -1,9 +1,12 @@
 // imra: the command-line driver.
 //   imra run DECK [-o OUTDIR]   solve a deck and write OUTDIR/<case>.out and <case>.json
 //   imra check DECK             parse and validate only
+//   imra plot SPEC... [-o OUTDIR] [--results-dir DIR]   render figure specifications (no solving)
 //   imra cards [--markdown|--template]   the card reference from the registry
 //   imra --version
-// Exit codes: 0 ok, 1 deck errors, 2 usage, 3 solver failure, 4 output error, 70 internal error.
+// Exit codes: 0 ok, 1 deck (or figure specification) errors, 2 usage, 3 solver failure,
+// 4 output error, 5 a figure could not be made, 70 internal error.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -12,16 +15,38 @@
 #include "deck/card_docs.hpp"
 #include "imra_config.hpp"
 #include "report/run_case.hpp"
+#if IMRA_HAVE_FIGURES
+#include "figures/figure_output.hpp"
+#include "figures/figure_spec.hpp"
+#include "report/results_json.hpp"
+#endif
 
 namespace {
 
 int usage(std::ostream& os, int code) {
   os << "usage: imra run DECK [-o OUTDIR]\n"
         "       imra check DECK\n"
+        "       imra plot SPEC... [-o OUTDIR] [--results-dir DIR]\n"
         "       imra cards [--markdown | --template]\n"
         "       imra --version\n"
-        "exit codes: 0 ok, 1 deck errors, 2 usage, 3 solver did not converge, 4 outputs not written, 70 internal\n";
+        "exit codes: 0 ok, 1 deck or specification errors, 2 usage, 3 solver did not converge, 4 outputs not "
+        "written,\n"
+        "            5 a figure could not be made, 70 internal\n";
   return code;
+}
+
+// After the listing and results are written: the figures of the deck's PLOT cards.
+int render_figures(const imra::report::CaseResults& r, const std::string& out_dir, std::ostream& out,
+                   std::ostream& err) {
+  if (r.analysis.plots.empty()) return imra::report::kExitOk;
+#if IMRA_HAVE_FIGURES
+  return imra::figures::render_plot_requests(imra::report::results_json(r), r.analysis.plots, out_dir, out, err);
+#else
+  (void)out;
+  (void)out_dir;
+  err << "imra: this build has no figure support (src/figures); the PLOT cards were not rendered\n";
+  return 5;
+#endif
 }
 
 }  // namespace
@@ -55,7 +80,28 @@ int main(int argc, char** argv) {
         else return usage(std::cerr, report::kExitUsage);
       }
       if (deck.empty()) return usage(std::cerr, report::kExitUsage);
-      return report::run_deck(deck, out, false, std::cout, std::cerr);
+      return report::run_deck(deck, out, false, std::cout, std::cerr, render_figures);
+    }
+    if (a[0] == "plot") {
+      std::vector<std::string> specs;
+      std::string out = ".", results_dir;
+      for (size_t i = 1; i < a.size(); ++i) {
+        if (a[i] == "-o" && i + 1 < a.size()) out = a[++i];
+        else if (a[i] == "--results-dir" && i + 1 < a.size()) results_dir = a[++i];
+        else if (!a[i].empty() && a[i][0] != '-') specs.push_back(a[i]);
+        else return usage(std::cerr, report::kExitUsage);
+      }
+      if (specs.empty()) return usage(std::cerr, report::kExitUsage);
+#if IMRA_HAVE_FIGURES
+      // Each specification on its own: one that fails writes nothing; the exit code is the largest.
+      int rc = report::kExitOk;
+      for (const auto& spec : specs)
+        rc = std::max(rc, figures::plot_spec(spec, {out, results_dir}, std::cout, std::cerr));
+      return rc;
+#else
+      std::cerr << "imra: this build has no figure support (src/figures)\n";
+      return 5;
+#endif
     }
     std::cerr << "imra: unknown command '" << a[0] << "'\n";
     return usage(std::cerr, report::kExitUsage);

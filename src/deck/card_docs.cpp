@@ -1,6 +1,7 @@
 #include "deck/card_docs.hpp"
 
 #include <sstream>
+#include <vector>
 
 #include "deck/card_registry.hpp"
 
@@ -36,9 +37,39 @@ std::string default_of(const FieldSpec& f) {
 }
 
 std::string position(size_t i) {
-  std::string s = std::to_string(field_number(static_cast<int>(i)));
-  if (continuation_number(static_cast<int>(i)) > 0) s = "c" + std::to_string(continuation_number(static_cast<int>(i))) + "." + s;
+  // "N" or "cK.N" (built by appending: GCC 12 warns falsely (-Wrestrict) on the operator+ chain).
+  std::string s;
+  if (const int k = continuation_number(static_cast<int>(i)); k > 0) {
+    s.append("c").append(std::to_string(k)).append(".");
+  }
+  s.append(std::to_string(field_number(static_cast<int>(i))));
   return s;
+}
+
+// The three groups the reference is organised in, in the order shown.
+struct Group {
+  CardContext context;
+  const char* heading;   // markdown / text heading
+  const char* intro;     // one paragraph
+};
+
+const Group kGroups[] = {
+    {CardContext::Deck, "Analysis deck cards",
+     "Cards of an analysis deck (`imra run`, `imra check`): the rotor and blade model, what is solved, and the "
+     "figures rendered after the run (PLOT)."},
+    {CardContext::PlotSpec, "Figure specification cards",
+     "Cards of a figure specification file (`plots/*.spec`, rendered by `imra plot SPEC`): one figure drawn from "
+     "results files already written, a SHEARTB table or a box geometry; nothing is solved (doc/figures.md). "
+     "An analysis-deck card in a specification file, or the other way round, is an error."},
+    {CardContext::Both, "Directives (decks and figure specifications)",
+     "Handled by the reader in both kinds of file."},
+};
+
+std::vector<const CardSpec*> cards_of(CardContext c) {
+  std::vector<const CardSpec*> out;
+  for (const auto& s : card_registry())
+    if (s.context == c) out.push_back(&s);
+  return out;
 }
 
 std::string occurrence(const CardSpec& c) {
@@ -53,13 +84,18 @@ std::string cards_text() {
   std::ostringstream o;
   o << "IMRA deck cards (fixed 8-column small field, NAME* 16-column large field, or comma free field;\n"
        "'$' starts a comment; field 10 / a leading '+' continues a card; fields c1.N sit on continuation 1).\n";
-  for (const auto& c : card_registry()) {
-    o << "\n" << c.name << "  -- " << c.summary << "  [" << occurrence(c) << "]\n";
-    for (const auto& f : c.fields) {
-      const size_t i = static_cast<size_t>(&f - c.fields.data());
-      std::string r = f.range.describe(f.name);
-      o << "  " << position(i) << "\t" << f.name << "\t" << type_name(f) << "\t" << units_of(f) << "\t"
-        << default_of(f) << (r.empty() ? "" : "\t" + r) << "\n      " << f.help << "\n";
+  for (const Group& g : kGroups) {
+    std::string h = g.heading;
+    o << "\n== " << h << " " << std::string(h.size() < 70 ? 70 - h.size() : 0, '=') << "\n";
+    for (const CardSpec* cp : cards_of(g.context)) {
+      const CardSpec& c = *cp;
+      o << "\n" << c.name << "  -- " << c.summary << "  [" << occurrence(c) << "]\n";
+      for (const auto& f : c.fields) {
+        const size_t i = static_cast<size_t>(&f - c.fields.data());
+        std::string r = f.range.describe(f.name);
+        o << "  " << position(i) << "\t" << f.name << "\t" << type_name(f) << "\t" << units_of(f) << "\t"
+          << default_of(f) << (r.empty() ? "" : "\t" + r) << "\n      " << f.help << "\n";
+      }
     }
   }
   return o.str();
@@ -88,61 +124,89 @@ std::string cards_markdown() {
        "Field positions below: `N` is field N of the first line, `c1.N` field N of the first continuation.\n"
        "Units are given as SI / ENGLISH; in a NONDIM deck every dimensional field is already divided by its\n"
        "reference scale (R, Omega, m0: see doc/theory/nondimensionalization.md). Angles are in degrees in\n"
-       "every unit system.\n\n## Cards\n\n";
-  for (const auto& c : card_registry()) o << "- [`" << c.name << "`](#" << c.name << ") " << c.summary << "\n";
-  for (const auto& c : card_registry()) {
-    o << "\n### " << c.name << "\n\n" << c.summary << " *(" << occurrence(c) << ")*\n\n" << c.help << "\n\n";
-    if (c.fields.empty()) continue;
-    o << "| field | name | type | units | default | range | meaning |\n|---|---|---|---|---|---|---|\n";
-    for (size_t i = 0; i < c.fields.size(); ++i) {
-      const FieldSpec& f = c.fields[i];
-      std::string r = f.range.describe(f.name);
-      o << "| " << (c.kind == CardKind::Data ? position(i) : "-") << " | " << f.name << " | " << type_name(f) << " | "
-        << units_of(f) << " | " << default_of(f) << " | " << (r.empty() ? "-" : r) << " | " << f.help << " |\n";
+       "every unit system. Cards are grouped by the file they belong in: analysis decks, figure\n"
+       "specification files (`plots/*.spec`), or both.\n\n## Cards\n\n";
+  for (const Group& g : kGroups) {
+    o << "**" << g.heading << "**\n\n";
+    for (const CardSpec* c : cards_of(g.context))
+      o << "- [`" << c->name << "`](#" << c->name << ") " << c->summary << "\n";
+    o << "\n";
+  }
+  for (const Group& g : kGroups) {
+    o << "## " << g.heading << "\n\n" << g.intro << "\n";
+    for (const CardSpec* cp : cards_of(g.context)) {
+      const CardSpec& c = *cp;
+      o << "\n### " << c.name << "\n\n" << c.summary << " *(" << occurrence(c) << ")*\n\n" << c.help << "\n\n";
+      if (c.fields.empty()) continue;
+      o << "| field | name | type | units | default | range | meaning |\n|---|---|---|---|---|---|---|\n";
+      for (size_t i = 0; i < c.fields.size(); ++i) {
+        const FieldSpec& f = c.fields[i];
+        std::string r = f.range.describe(f.name);
+        o << "| " << (c.kind == CardKind::Data ? position(i) : "-") << " | " << f.name << " | " << type_name(f)
+          << " | " << units_of(f) << " | " << default_of(f) << " | " << (r.empty() ? "-" : r) << " | " << f.help
+          << " |\n";
+      }
     }
+    o << "\n";
   }
   return o.str();
 }
+
+namespace {
+
+// A commented template of one card: its fields, then a card image with the
+// field names as placeholders.
+void template_card(std::ostringstream& o, const CardSpec& c) {
+  o << "$ " << c.name << ": " << c.summary << " [" << occurrence(c) << "]\n";
+  for (size_t i = 0; i < c.fields.size(); ++i) {
+    const FieldSpec& f = c.fields[i];
+    o << "$   " << position(i) << " " << f.name << " (" << type_name(f) << ", " << units_of(f) << ", "
+      << default_of(f) << ")\n";
+  }
+  if (c.name == "INCLUDE") {
+    o << "$INCLUDE 'airfoil.inc'\n$\n";
+    return;
+  }
+  if (c.name == "ENDDATA") return;
+  if (c.kind == CardKind::FreeText) {
+    o << "TITLE   deck title\n$\n";
+    return;
+  }
+  std::string line = c.name;
+  line.resize(8, ' ');
+  for (size_t i = 0; i < c.fields.size(); ++i) {
+    if (i > 0 && i % 8 == 0) {
+      o << "$" << line.substr(0, 79) << "\n";
+      line.assign(8, ' ');
+      line[0] = '+';
+    }
+    std::string n = c.fields[i].name.substr(0, 7);
+    n.resize(8, ' ');
+    line += n;
+  }
+  o << "$" << line.substr(0, 79) << "\n$\n";
+}
+
+}  // namespace
 
 std::string deck_template() {
   std::ostringstream o;
   o << "$ IMRA deck template, generated by `imra cards --template` from the card registry.\n"
        "$ Small-field form: 8-column fields; '$' starts a comment. Replace the placeholders.\n"
+       "$\n"
+       "$ ---- analysis deck cards (imra run / imra check) ----\n"
        "$\n";
-  for (const auto& c : card_registry()) {
-    o << "$ " << c.name << ": " << c.summary << " [" << occurrence(c) << "]\n";
-    for (size_t i = 0; i < c.fields.size(); ++i) {
-      const FieldSpec& f = c.fields[i];
-      o << "$   " << position(i) << " " << f.name << " (" << type_name(f) << ", " << units_of(f) << ", "
-        << default_of(f) << ")\n";
-    }
-    if (c.name == "INCLUDE") {
-      o << "$INCLUDE 'airfoil.inc'\n$\n";
-      continue;
-    }
-    if (c.name == "ENDDATA") {
-      o << "ENDDATA\n";
-      continue;
-    }
-    if (c.kind == CardKind::FreeText) {
-      o << "TITLE   deck title\n$\n";
-      continue;
-    }
-    // A commented card image with the field names as placeholders.
-    std::string line = c.name;
-    line.resize(8, ' ');
-    for (size_t i = 0; i < c.fields.size(); ++i) {
-      if (i > 0 && i % 8 == 0) {
-        o << "$" << line.substr(0, 79) << "\n";
-        line = "+";
-        line.resize(8, ' ');
-      }
-      std::string n = c.fields[i].name.substr(0, 7);
-      n.resize(8, ' ');
-      line += n;
-    }
-    o << "$" << line.substr(0, 79) << "\n$\n";
-  }
+  for (const CardSpec* c : cards_of(CardContext::Deck)) template_card(o, *c);
+  o << "$ ---- directives (decks and figure specifications) ----\n$\n";
+  for (const CardSpec* c : cards_of(CardContext::Both)) template_card(o, *c);
+  o << "ENDDATA\n"
+       "$\n"
+       "$ ---- figure specification cards (plots/*.spec, imra plot SPEC) ----\n"
+       "$ They belong in a separate file; this part of the template is after ENDDATA and is not read.\n"
+       "$ File names longer than 8 characters need free-field form: RESULTS, ../out/baseline.json\n"
+       "$\n";
+  for (const CardSpec* c : cards_of(CardContext::PlotSpec)) template_card(o, *c);
+  o << "$ENDDATA\n";
   return o.str();
 }
 

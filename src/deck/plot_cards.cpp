@@ -2,6 +2,155 @@
 
 namespace imra::deck {
 
-void declare_plot_cards(std::vector<CardSpec>& /*registry*/) {}
+namespace {
+
+FieldSpec field(std::string name, FieldType type, std::string help, Dimension dim = Dimension::None) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = type;
+  f.dim = dim;
+  f.help = std::move(help);
+  return f;
+}
+FieldSpec real(std::string name, std::string help, Dimension dim = Dimension::None) {
+  return field(std::move(name), FieldType::Real, std::move(help), dim);
+}
+FieldSpec integer(std::string name, std::string help) {
+  return field(std::move(name), FieldType::Integer, std::move(help));
+}
+FieldSpec text(std::string name, std::string help) { return field(std::move(name), FieldType::Text, std::move(help)); }
+FieldSpec choice(std::string name, std::vector<std::string> choices, std::string help) {
+  FieldSpec f = field(std::move(name), FieldType::Choice, std::move(help));
+  f.choices = std::move(choices);
+  return f;
+}
+
+CardSpec card(std::string name, std::string summary, std::string help, bool repeatable, int min_count,
+              std::vector<FieldSpec> fields, CardContext context) {
+  CardSpec c;
+  c.name = std::move(name);
+  c.summary = std::move(summary);
+  c.help = std::move(help);
+  c.kind = CardKind::Data;
+  c.repeatable = repeatable;
+  c.min_count = min_count;
+  c.fields = std::move(fields);
+  c.context = context;
+  return c;
+}
+
+}  // namespace
+
+void declare_plot_cards(std::vector<CardSpec>& r) {
+  using C = CardContext;
+
+  // ---- analysis decks -------------------------------------------------------
+  r.push_back(card(
+      "PLOT", "Figure to render after the run (PNG in the output folder).",
+      "Each PLOT card makes one figure from the results of the run, written next to the listing and the results "
+      "file. FAN: the fan (Campbell) diagram (needs a FANPLOT card). MODES: the shapes of the coupled modes (lag v, "
+      "flap w and torsion phi against x/R). FILE is a plain file name ending in .png (blank: <case>_fan.png, "
+      "<case>_modes.png); a name longer than 8 characters is written in free-field or large-field form. WIDTH and "
+      "HEIGHT are in pixels at 100 dpi (blank: 1000 x 700 for FAN, 1000 x 950 for MODES). SELECT chooses the "
+      "modes drawn: BASIS (the modal basis) or ALL (every mode of the results). Figures of the forward-flight "
+      "response and stability come with those analyses. See doc/figures.md.",
+      true, 0,
+      {choice("KIND", {"FAN", "MODES"}, "Figure kind.").req(),
+       text("FILE", "Output file name (.png), in the output folder; blank = <case>_<kind>.png."),
+       integer("WIDTH", "Image width, pixels (blank: the kind's default).").ge(300).le(4000),
+       integer("HEIGHT", "Image height, pixels (blank: the kind's default).").ge(200).le(4000),
+       choice("SELECT", {"BASIS", "ALL"}, "Modes drawn: the modal basis, or all modes of the results.").def("BASIS")},
+      C::Deck));
+
+  // ---- figure specification files (plots/*.spec, `imra plot`) ---------------
+  r.push_back(
+      card("FIGURE", "The figure a specification file describes (kind, file, size).",
+           "Required, once, in a figure specification file. KIND: FAN (fan diagram) and MODES (mode shapes) from a "
+           "results file (RESULTS); VALID (computed against reference with the tolerance band) from a results file and "
+           "a validation case (VALCASE); STRESS (shear stress-strain laws, Celi 1992 Fig. 3) from a SHEARTB table "
+           "(SHEAR); SECTION (the composite box cross section to scale, Fig. 4) from BOXSEC. FILE is the output "
+           "name in the output folder (blank: <spec file stem>.png). File names are resolved relative to the "
+           "specification file.",
+           false, 1,
+           {choice("KIND", {"FAN", "MODES", "VALID", "STRESS", "SECTION"}, "Figure kind.").req(),
+            text("FILE", "Output file name (.png); blank = <spec stem>.png."),
+            integer("WIDTH", "Image width, pixels (blank: the kind's default).").ge(300).le(4000),
+            integer("HEIGHT", "Image height, pixels (blank: the kind's default).").ge(200).le(4000),
+            choice("SELECT", {"BASIS", "ALL"}, "FAN, MODES: the modes drawn.").def("BASIS")},
+           C::PlotSpec));
+
+  r.push_back(card(
+      "RESULTS", "Results file (<case>.json) a figure is drawn from.",
+      "The results JSON written by `imra run` (doc/results-schema.md), relative to the specification file. "
+      "`imra plot --results-dir DIR` reads DIR/<file name> instead. Used by FAN, MODES and VALID; nothing is "
+      "solved.",
+      false, 0, {text("FILE", "Results file (free-field or large-field form for long names).").req()}, C::PlotSpec));
+
+  r.push_back(
+      card("VALCASE", "Validation case and reference tables of a VALID figure.",
+           "CASE is a validation case folder (validation/cases/<case>, with case.txt) and REFDIR the folder of the "
+           "reference tables (reference/), both relative to the specification file. Every `check` of the case on a "
+           "fan-plot frequency (fan_plot.curves[LABEL].frequency_per_rev[i]) becomes a reference marker at the "
+           "speed of point i, with the check's tolerance as a band; the computed curves are drawn as lines. Write "
+           "the card in free-field form.",
+           false, 0, {text("CASE", "Validation case folder.").req(), text("REFDIR", "Reference table folder.").req()},
+           C::PlotSpec));
+
+  r.push_back(card("REFLAB", "Legend text of the reference values of a VALID figure.",
+                   "Replaces the default legend text of the reference markers (\"reference: <table>\"). Free-field "
+                   "form; the text cannot contain ',' and must be quoted ('...') if it contains '$'. Plot markup "
+                   "(doc/plotting.md) is allowed.",
+                   false, 0, {text("TEXT", "Legend text.").req()}, C::PlotSpec));
+
+  r.push_back(
+      card("SHEAR", "Shear stress-strain laws of a STRESS figure.",
+           "FILE is a SHEARTB table (decks/shear_law_table.dat, tools/make_shear_table.py), read with "
+           "structure::read_shear_table_cards and drawn as the tabulated law; S1 gives the linear law tau = gamma / "
+           "S1 drawn beside it. Strains are engineering shear strains; stresses in psi. GMAX is the largest strain "
+           "shown (blank: the end of the table).",
+           false, 0,
+           {text("FILE", "SHEARTB table file.").req(),
+            real("S1", "Linear compliance S1 of gamma = S1 tau + S2 tau^3, 1/psi.").def("1.25E-6").gt(0),
+            real("GMAX", "Largest engineering shear strain shown (blank: end of table).").gt(0).le(1)},
+           C::PlotSpec));
+
+  r.push_back(
+      card("BOXSEC", "Thin-walled composite box of a SECTION figure.",
+           "The box of structure::thin_walled_box: outer width C (chordwise, y0) and height H (z0), thickness T1 of "
+           "the horizontal flanges and T2 of the vertical flanges, in the length unit UNIT (the figure is drawn in "
+           "it); YC, ZC place the box centre relative to the elastic axis. The horizontal flanges and the outer "
+           "halves of the vertical flanges are 0 deg plies, the inner halves are at the ply angle LAMBDA (Celi 1992 "
+           "Example III). This card stands in for the composite SECTION cards of issue 3.",
+           false, 0,
+           {real("C", "Outer width along y0.").req().gt(0), real("H", "Outer height along z0.").req().gt(0),
+            real("T1", "Thickness of the horizontal flanges.").req().gt(0),
+            real("T2", "Thickness of the vertical flanges.").req().gt(0),
+            real("LAMBDA", "Ply angle of the inner halves (blank: shown as the symbol only).", Dimension::Angle)
+                .ge(-90)
+                .le(90),
+            choice("UNIT", {"MM", "CM", "M", "IN"}, "Length unit of C, H, T1, T2, YC, ZC.").def("MM"),
+            real("YC", "Box centre from the elastic axis, chordwise (+ toward the leading edge).").def("0.0"),
+            real("ZC", "Box centre from the elastic axis, normal to the chord.").def("0.0")},
+           C::PlotSpec));
+
+  r.push_back(
+      card("AXES", "Axis limits of a figure (overrides).",
+           "Replaces the automatic limits: x of every panel, y of the first panel. A blank field keeps the automatic "
+           "choice for that side.",
+           false, 0,
+           {real("XMIN", "Lower x limit."), real("XMAX", "Upper x limit."), real("YMIN", "Lower y limit."),
+            real("YMAX", "Upper y limit.")},
+           C::PlotSpec));
+
+  r.push_back(card("XLABEL", "x-axis label of a figure (override).",
+                   "Replaces the automatic x-axis label (of every panel). Free-field form; the text cannot contain "
+                   "',' and must be quoted ('...') if it contains '$'. Plot markup (doc/plotting.md): \\Omega_0, "
+                   "x^{1/2}, ...",
+                   false, 0, {text("TEXT", "Label.").req()}, C::PlotSpec));
+
+  r.push_back(card("YLABEL", "y-axis label of a figure (override).",
+                   "Replaces the automatic y-axis label of the first panel. Free-field form, as XLABEL.", false, 0,
+                   {text("TEXT", "Label.").req()}, C::PlotSpec));
+}
 
 }  // namespace imra::deck

@@ -1,7 +1,62 @@
 #include "deck/plot_request_builder.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <map>
+
 namespace imra::deck {
 
-void build_plot_requests(const Deck& /*deck*/, model::AnalysisCase& /*analysis*/, Diagnostics& /*diag*/) {}
+namespace {
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Default image size of each kind (doc/figures.md).
+std::pair<int, int> default_size(const std::string& kind) {
+  if (kind == "MODES") return {1000, 950};
+  return {1000, 700};
+}
+
+}  // namespace
+
+void build_plot_requests(const Deck& deck, model::AnalysisCase& analysis, Diagnostics& diag) {
+  std::map<std::string, const Card*> files;  // lower-case file name -> first PLOT card writing it
+  for (const Card* c : deck.all("PLOT")) {
+    model::PlotRequest p;
+    p.kind = c->text("KIND");
+    p.where = c->where.str();
+    const auto [w, h] = default_size(p.kind);
+    p.width = c->has("WIDTH") ? static_cast<int>(c->integer("WIDTH")) : w;
+    p.height = c->has("HEIGHT") ? static_cast<int>(c->integer("HEIGHT")) : h;
+    p.all_modes = c->text("SELECT") == "ALL";
+    const FieldValue& kind = (*c)["KIND"];
+    if (p.kind == "FAN" && !deck.first("FANPLOT"))
+      diag.error(kind.where, c->describe("KIND") + " = FAN needs fan-plot data: add a FANPLOT card", kind.width);
+
+    const FieldValue& f = (*c)["FILE"];
+    if (f.given) {
+      p.file = f.text;
+      const bool png = p.file.size() > 4 && lower(p.file.substr(p.file.size() - 4)) == ".png";
+      if (p.file.find_first_of("/\\") != std::string::npos)
+        diag.error(f.where,
+                   c->describe("FILE") + " = '" + f.text +
+                       "' must be a plain file name: figures are written in the output folder (-o)",
+                   f.width);
+      else if (!png)
+        diag.error(f.where, c->describe("FILE") + " = '" + f.text + "' must end in .png", f.width);
+    } else {
+      p.file = analysis.name + "_" + lower(p.kind) + ".png";
+    }
+    const std::string key = lower(p.file);
+    if (auto [it, fresh] = files.emplace(key, c); !fresh)
+      diag.error(f.given ? f.where : c->where,
+                 "PLOT " + p.kind + " would write '" + p.file + "', which the PLOT card at " + it->second->where.str() +
+                     " already writes",
+                 f.given ? f.width : 4, f.given ? std::string() : "give each PLOT card its own FILE");
+    analysis.plots.push_back(std::move(p));
+  }
+}
 
 }  // namespace imra::deck

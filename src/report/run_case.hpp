@@ -24,6 +24,7 @@ enum ExitCode : int {
   kExitUsage = 2,          // bad command line
   kExitSolverFailure = 3,  // a solver did not converge (history reported, no results written)
   kExitOutputError = 4,    // outputs could not be written
+  kExitFigureError = 5,    // a requested figure could not be made (named; no image left behind)
   kExitInternal = 70,      // a bug
 };
 

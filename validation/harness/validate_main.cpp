@@ -1,6 +1,7 @@
 // imra-validate: runs one validation case and compares its results with the
 // reference tables; writes a markdown report fragment.
-//   imra-validate CASE_DIR --reference DIR [--report FILE]
+//   imra-validate CASE_DIR --reference DIR [--report FILE] [--results FILE]
+// --results writes the results JSON of the case's deck (for the report figures).
 // Exit 0 when every check passes, 1 when any fails, 2 on a malformed case.
 #include <cmath>
 #include <cstdio>
@@ -53,19 +54,20 @@ std::string diff_text(double c, double r) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dir, ref_dir, report_path;
+  std::string dir, ref_dir, report_path, results_path;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--reference" && i + 1 < argc) ref_dir = argv[++i];
     else if (a == "--report" && i + 1 < argc) report_path = argv[++i];
+    else if (a == "--results" && i + 1 < argc) results_path = argv[++i];
     else if (dir.empty()) dir = a;
     else {
-      std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE]\n";
+      std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE] [--results FILE]\n";
       return 2;
     }
   }
   if (dir.empty() || ref_dir.empty()) {
-    std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE]\n";
+    std::cerr << "usage: imra-validate CASE_DIR --reference DIR [--report FILE] [--results FILE]\n";
     return 2;
   }
   ValidationCase vc;
@@ -76,6 +78,13 @@ int main(int argc, char** argv) {
     vc = read_validation_case(dir);
     const std::string deck = dir + "/" + vc.deck;
     const nlohmann::json main = solve_deck(deck);
+    if (!results_path.empty()) {
+      const std::filesystem::path rp(results_path);
+      if (rp.has_parent_path()) std::filesystem::create_directories(rp.parent_path());
+      std::ofstream out(results_path);
+      out << main.dump(2) << "\n";
+      if (!out) throw std::runtime_error("cannot write results file " + results_path);
+    }
     std::map<std::string, nlohmann::json> others;
     auto table = [&](const std::string& name) -> const ReferenceTable& {
       if (!tables.count(name)) tables.emplace(name, read_reference_table(ref_dir, name));

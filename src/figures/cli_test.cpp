@@ -1,0 +1,100 @@
+// The imra executable: `imra plot` and `imra run` with PLOT cards.
+#include <gtest/gtest.h>
+
+#include "figures/test_support.hpp"
+
+namespace imra::figures {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kDeck =
+    "UNITS   NONDIM\n"
+    "TITLE   cli plot test\n"
+    "ROTOR   4       1.0     1.0     0.0     0.0\n"
+    "BLSTA   0.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
+    "+       0.0     0.0     0.055   0.0\n"
+    "BLSTA   1.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
+    "+       0.0     0.0     0.055   0.0\n"
+    "AERO    6.2831850.01    0.0     5.5\n"
+    "MESH    6\n"
+    "MODES   1       2       1       0.0     6\n"
+    "FANPLOT 0.0     1.2     6\n"
+    "PLOT    FAN\n"
+    "PLOT, MODES, shapes.png, 700, 800\n"
+    "ENDDATA\n";
+
+bool folder_empty_or_absent(const fs::path& p) { return !fs::exists(p) || fs::is_empty(p); }
+
+TEST(Cli, RunWritesTheRequestedFigures) {
+  test::TempDir t;
+  const std::string deck = t / "cli.deck";
+  test::write_text(deck, kDeck);
+  const auto r = test::run_imra("run " + test::quoted(deck) + " -o " + test::quoted(t / "out"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(t / "out/cli.json"));
+  EXPECT_TRUE(fs::exists(t / "out/cli.out"));
+  const test::Png fan = test::read_png(t / "out/cli_fan.png");
+  EXPECT_EQ(fan.width, 1000);
+  EXPECT_EQ(fan.get("deck"), deck);
+  EXPECT_EQ(fan.get("figure-kind"), "FAN");
+  EXPECT_EQ(fan.get("deck-sha256").size(), 64u);
+  const test::Png modes = test::read_png(t / "out/shapes.png");
+  EXPECT_EQ(modes.width, 700);
+  EXPECT_EQ(modes.height, 800);
+  EXPECT_EQ(modes.get("figure-kind"), "MODES");
+  EXPECT_NE(r.out.find("wrote " + (fs::path(t / "out") / "shapes.png").string()), std::string::npos) << r.out;
+
+  // `imra plot` remakes the fan diagram from the results file; nothing is solved.
+  const std::string spec = t / "fan.spec";
+  test::write_text(spec, "FIGURE, FAN, again.png\nRESULTS, out/cli.json\nENDDATA\n");
+  const auto p = test::run_imra("plot " + test::quoted(spec) + " -o " + test::quoted(t / "figs"));
+  ASSERT_EQ(p.code, 0) << p.err;
+  const test::Png again = test::read_png(t / "figs/again.png");
+  EXPECT_EQ(again.get("deck"), deck);
+  EXPECT_EQ(again.get("deck-sha256"), fan.get("deck-sha256"));
+  EXPECT_EQ(again.get("figure-spec"), spec);
+}
+
+TEST(Cli, PlotWithMissingResultsExitsOneAndWritesNothing) {
+  test::TempDir t;
+  const std::string spec = t / "fan.spec";
+  test::write_text(spec, "FIGURE  FAN\nRESULTS, ../nowhere/baseline.json\nENDDATA\n");
+  const auto r = test::run_imra("plot " + test::quoted(spec) + " -o " + test::quoted(t / "figs"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(
+      r.err.find(spec + ":2:10: error: RESULTS field 2 (FILE): cannot read results file '../nowhere/baseline.json'"),
+      std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("no figure was written"), std::string::npos) << r.err;
+  EXPECT_TRUE(folder_empty_or_absent(t / "figs"));
+}
+
+TEST(Cli, MissingFontFailsNamingTheFigureWithoutAnImage) {
+  test::TempDir t;
+  const std::string deck = t / "cli.deck";
+  test::write_text(deck, kDeck);
+  const auto r =
+      test::run_imra("run " + test::quoted(deck) + " -o " + test::quoted(t / "out"), "IMRA_FONT_DIR=" + t / "no_fonts");
+  EXPECT_EQ(r.code, 5) << r.err;
+  const std::string png = (fs::path(t / "out") / "cli_fan.png").string();
+  EXPECT_NE(r.err.find("imra: figure " + png + " (PLOT FAN at " + deck + ":12:1): "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("DejaVuSans"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no image written"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(fs::exists(t / "out/shapes.png"));
+  EXPECT_TRUE(fs::exists(t / "out/cli.json"));  // the results were written before the figures
+  for (const auto& e : fs::directory_iterator(t / "out"))
+    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+}
+
+TEST(Cli, PlotUsage) {
+  EXPECT_EQ(test::run_imra("plot").code, 2);
+  EXPECT_EQ(test::run_imra("plot --bogus x.spec").code, 2);
+  const auto h = test::run_imra("--help");
+  EXPECT_NE(h.out.find("imra plot SPEC"), std::string::npos);
+  EXPECT_NE(h.out.find("5 a figure could not be made"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace imra::figures

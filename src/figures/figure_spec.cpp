@@ -1,0 +1,289 @@
+#include "figures/figure_spec.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "deck/content_hash.hpp"
+#include "deck/deck_checker.hpp"
+#include "figures/box_section.hpp"
+#include "figures/fan_diagram.hpp"
+#include "figures/mode_shapes.hpp"
+#include "figures/stress_strain.hpp"
+#include "figures/validation_overlay.hpp"
+#include "imra_config.hpp"
+#include "report/results_json.hpp"
+#include "structure/stress_strain_law.hpp"
+
+namespace imra::figures {
+
+namespace {
+
+namespace fs = std::filesystem;
+using deck::Card;
+using deck::Diagnostics;
+using deck::FieldValue;
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string unquote(const std::string& s) {
+  if (s.size() >= 2 && s.front() == '\'' && s.back() == '\'') return s.substr(1, s.size() - 2);
+  return s;
+}
+
+std::string shown(const fs::path& p) { return p.lexically_normal().string(); }
+
+// Why a file cannot be read, or "" when it can.
+std::string unreadable(const fs::path& p) {
+  std::error_code ec;
+  if (!fs::exists(p, ec)) return "no such file";
+  if (fs::is_directory(p, ec)) return "is a directory";
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return "permission denied";
+  return {};
+}
+
+bool read_bytes(const fs::path& p, std::string& bytes) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) return false;
+  std::stringstream ss;
+  ss << in.rdbuf();
+  bytes = ss.str();
+  return true;
+}
+
+void field_error(Diagnostics& diag, const Card& c, const char* field, const std::string& msg) {
+  const FieldValue& v = c[field];
+  diag.error(v.where, c.describe(field) + msg, v.width);
+}
+
+bool needs_results(Kind k) { return k == Kind::Fan || k == Kind::Modes || k == Kind::Valid; }
+
+}  // namespace
+
+std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, Diagnostics& diag) {
+  deck::DeckText text = deck::read_deck_text(spec_path, diag);
+  if (text.files_read.empty()) return std::nullopt;
+  const deck::Deck d = deck::check_deck(text, diag, deck::CardContext::PlotSpec);
+  if (diag.has_errors()) return std::nullopt;
+
+  const Card* fc = d.first("FIGURE");
+  if (!fc) return std::nullopt;  // reported by check_deck (required card)
+  const Kind kind = *parse_kind(fc->text("KIND"));
+  const fs::path base = fs::path(spec_path).parent_path();
+  auto resolve = [&](const std::string& name) { return fs::path(name).is_absolute() ? fs::path(name) : base / name; };
+
+  // The cards each kind needs, and those it ignores.
+  struct Need {
+    const char* card;
+    bool needed, used;
+  };
+  const Need needs[] = {{"RESULTS", needs_results(kind), needs_results(kind)},
+                        {"VALCASE", kind == Kind::Valid, kind == Kind::Valid},
+                        {"REFLAB", false, kind == Kind::Valid},
+                        {"SHEAR", kind == Kind::Stress, kind == Kind::Stress},
+                        {"BOXSEC", kind == Kind::Section, kind == Kind::Section}};
+  for (const Need& n : needs) {
+    const Card* c = d.first(n.card);
+    if (n.needed && !c) field_error(diag, *fc, "KIND", " = " + kind_name(kind) + " needs a " + n.card + " card");
+    if (!n.used && c)
+      diag.warning(c->where, std::string(n.card) + " is not used by a " + kind_name(kind) + " figure",
+                   static_cast<int>(std::string(n.card).size()));
+  }
+
+  FigureJob job;
+  job.kind = kind;
+  job.source = "FIGURE " + kind_name(kind) + " at " + fc->where.str();
+  const FieldValue& file = (*fc)["FILE"];
+  if (file.given) {
+    job.file = file.text;
+    const bool png = job.file.size() > 4 && lower(job.file.substr(job.file.size() - 4)) == ".png";
+    if (job.file.find_first_of("/\\") != std::string::npos)
+      field_error(diag, *fc, "FILE",
+                  " = '" + file.text + "' must be a plain file name: figures are written in the output folder (-o)");
+    else if (!png)
+      field_error(diag, *fc, "FILE", " = '" + file.text + "' must end in .png");
+  } else {
+    job.file = fs::path(spec_path).stem().string() + ".png";
+  }
+
+  FigureOptions o;
+  if (fc->has("WIDTH")) o.width = static_cast<int>(fc->integer("WIDTH"));
+  if (fc->has("HEIGHT")) o.height = static_cast<int>(fc->integer("HEIGHT"));
+  o.all_modes = fc->text("SELECT") == "ALL";
+  if (const Card* c = d.first("XLABEL")) o.axes.xlabel = unquote(c->text("TEXT"));
+  if (const Card* c = d.first("YLABEL")) o.axes.ylabel = unquote(c->text("TEXT"));
+  if (const Card* ac = d.first("AXES")) {
+    if (ac->has("XMIN")) o.axes.xmin = ac->real("XMIN");
+    if (ac->has("XMAX")) o.axes.xmax = ac->real("XMAX");
+    if (ac->has("YMIN")) o.axes.ymin = ac->real("YMIN");
+    if (ac->has("YMAX")) o.axes.ymax = ac->real("YMAX");
+    if (o.axes.xmin && o.axes.xmax && !(*o.axes.xmax > *o.axes.xmin))
+      field_error(diag, *ac, "XMAX", " = " + ac->text("XMAX") + " must exceed XMIN = " + ac->text("XMIN"));
+    if (o.axes.ymin && o.axes.ymax && !(*o.axes.ymax > *o.axes.ymin))
+      field_error(diag, *ac, "YMAX", " = " + ac->text("YMAX") + " must exceed YMIN = " + ac->text("YMIN"));
+  }
+
+  // Files named by the cards: every one is read now, so that all problems are reported together.
+  nlohmann::json results;
+  std::string results_name;
+  if (const Card* rc = d.first("RESULTS"); rc && needs_results(kind)) {
+    const std::string& name = rc->text("FILE");
+    const fs::path p = opt.results_dir.empty() ? resolve(name) : fs::path(opt.results_dir) / fs::path(name).filename();
+    results_name = shown(p);
+    std::string bytes;
+    if (std::string why = unreadable(p); !why.empty()) {
+      field_error(diag, *rc, "FILE",
+                  ": cannot read results file '" + name + "' (" + shown(fs::absolute(p)) + "): " + why);
+    } else if (!read_bytes(p, bytes)) {
+      field_error(diag, *rc, "FILE", ": cannot read results file '" + name + "' (" + results_name + ")");
+    } else {
+      try {
+        results = nlohmann::json::parse(bytes);
+        if (!results.is_object() || results.value("schema", std::string()) != report::kResultsSchema)
+          field_error(diag, *rc, "FILE",
+                      ": '" + results_name + "' is not an IMRA results file (schema " + report::kResultsSchema + ")");
+      } catch (const nlohmann::json::exception& e) {
+        field_error(diag, *rc, "FILE", ": '" + results_name + "' is not valid JSON (" + e.what() + ")");
+      }
+    }
+  }
+
+  ValidationOverlayData vdata;
+  std::string case_dir_shown;
+  if (const Card* vc = d.first("VALCASE"); vc && kind == Kind::Valid) {
+    const fs::path cdir = resolve(vc->text("CASE")), rdir = resolve(vc->text("REFDIR"));
+    case_dir_shown = shown(cdir);
+    bool ok = true;
+    std::error_code ec;
+    if (std::string why = unreadable(cdir / "case.txt"); !why.empty()) {
+      field_error(diag, *vc, "CASE",
+                  ": cannot read validation case '" + vc->text("CASE") + "' (" +
+                      shown(fs::absolute(cdir / "case.txt")) + "): " + why);
+      ok = false;
+    }
+    if (!fs::is_directory(rdir, ec)) {
+      field_error(
+          diag, *vc, "REFDIR",
+          ": reference folder '" + vc->text("REFDIR") + "' (" + shown(fs::absolute(rdir)) + ") is not a folder");
+      ok = false;
+    }
+    if (ok) {
+      try {
+        vdata = read_validation_overlay(cdir.string(), rdir.string());
+        if (const Card* rl = d.first("REFLAB")) vdata.reference_label = unquote(rl->text("TEXT"));
+      } catch (const FigureError& e) {
+        const std::string m = e.what();
+        field_error(diag, *vc, m.rfind("reference table", 0) == 0 ? "REFDIR" : "CASE", ": " + m);
+      }
+    }
+  }
+
+  ShearLawData sdata;
+  std::string table_sha, table_shown;
+  if (const Card* sc = d.first("SHEAR"); sc && kind == Kind::Stress) {
+    const fs::path p = resolve(sc->text("FILE"));
+    table_shown = shown(p);
+    std::string bytes;
+    if (std::string why = unreadable(p); !why.empty() || !read_bytes(p, bytes)) {
+      field_error(diag, *sc, "FILE",
+                  ": cannot read SHEARTB table '" + sc->text("FILE") + "' (" + shown(fs::absolute(p)) +
+                      "): " + (why.empty() ? "read error" : why));
+    } else {
+      try {
+        std::istringstream in(bytes);
+        sdata.table = structure::read_shear_table_cards(in);
+        if (sdata.table.empty()) field_error(diag, *sc, "FILE", ": '" + table_shown + "' has no SHEARTB cards");
+      } catch (const std::exception& e) {
+        field_error(diag, *sc, "FILE", ": '" + table_shown + "': " + e.what());
+      }
+      table_sha = deck::sha256_hex(bytes);
+    }
+    sdata.s1 = sc->real("S1");
+    if (sc->has("GMAX")) sdata.gamma_max = sc->real("GMAX");
+    sdata.table_name = p.filename().string();
+  }
+
+  BoxSectionData bdata;
+  if (const Card* bc = d.first("BOXSEC"); bc && kind == Kind::Section) {
+    bdata.box = {bc->real("C"), bc->real("H"), bc->real("T1"), bc->real("T2")};
+    bdata.centre = {bc->real("YC"), bc->real("ZC")};
+    if (bc->has("LAMBDA")) bdata.lambda_deg = bc->real("LAMBDA") * 180.0 / std::numbers::pi;
+    bdata.unit = lower(bc->text("UNIT"));
+    if (!(2 * bdata.box.t1 < bdata.box.h))
+      field_error(diag, *bc, "T1", " = " + bc->text("T1") + " is too thick: the two horizontal flanges need 2 T1 < H");
+    if (!(2 * bdata.box.t2 < bdata.box.c))
+      field_error(diag, *bc, "T2", " = " + bc->text("T2") + " is too thick: the two vertical flanges need 2 T2 < C");
+  }
+
+  if (diag.has_errors()) return std::nullopt;
+
+  // Build the figure: the data was read, but it may still not be drawable.
+  try {
+    Provenance prov;
+    if (needs_results(kind)) {
+      prov = provenance_of(results, results_name);
+    } else {
+      prov.deck = spec_path;
+      prov.deck_sha256 = d.sha256;
+      prov.imra_version = config::version;
+    }
+    prov.extra.emplace_back("figure-spec", spec_path);
+    prov.extra.emplace_back("figure-spec-sha256", d.sha256);
+    switch (kind) {
+      case Kind::Fan: job.figure = fan_diagram(results, o, results_name); break;
+      case Kind::Modes: job.figure = mode_shapes(results, o, results_name); break;
+      case Kind::Valid: {
+        job.figure = validation_overlay(results, vdata, o, results_name);
+        std::string tables;
+        for (const auto& t : vdata.tables) tables += (tables.empty() ? "" : " ") + t;
+        prov.extra.emplace_back("validation-case", case_dir_shown);
+        prov.extra.emplace_back("reference-tables", tables);
+        break;
+      }
+      case Kind::Stress:
+        job.figure = stress_strain(sdata, o);
+        prov.extra.emplace_back("data-file", table_shown);
+        prov.extra.emplace_back("data-sha256", table_sha);
+        break;
+      case Kind::Section: job.figure = box_section(bdata, o); break;
+    }
+    job.metadata = png_metadata(prov, kind, job.figure.title);
+  } catch (const std::exception& e) {
+    throw FigureError(figure_failure((fs::path(opt.out_dir) / job.file).string(), job.source, e.what()));
+  }
+  return job;
+}
+
+int plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ostream& out, std::ostream& err) {
+  Diagnostics diag;
+  std::optional<FigureJob> job;
+  try {
+    job = read_plot_spec(spec_path, opt, diag);
+  } catch (const std::exception& e) {
+    diag.print(err);
+    err << e.what() << "\n";
+    return kExitFigureError;
+  }
+  if (!job) {
+    diag.print(err);
+    err << "imra: " << spec_path << ": figure specification has errors; no figure was written\n";
+    return 1;
+  }
+  if (diag.warning_count()) diag.print(err);
+  std::error_code ec;
+  fs::create_directories(opt.out_dir, ec);
+  if (ec) {
+    err << "imra: cannot create output folder " << opt.out_dir << ": " << ec.message() << "\n";
+    return 4;
+  }
+  return write_figure(*job, opt.out_dir, out, err);
+}
+
+}  // namespace imra::figures

@@ -1,0 +1,183 @@
+#pragma once
+// Helpers of the imra_figures tests: a small results file, temporary folders,
+// PNG reading (pixels and text chunks), running the imra executable.
+#include <gtest/gtest.h>
+#include <png.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace imra::figures::test {
+
+namespace fs = std::filesystem;
+
+// A results file in the imra-results/1 schema, small enough to check by hand:
+// four modes (the first three in the basis), five nodes, fan plot at four speeds
+// with one missing value (null).
+inline nlohmann::json fixture_results() {
+  using nlohmann::json;
+  auto shape = [](std::vector<double> v, std::vector<double> w, std::vector<double> p) {
+    return json{{"x", {0.0, 0.25, 0.5, 0.75, 1.0}}, {"v", v}, {"w", w}, {"phi", p}};
+  };
+  json modes = json::array();
+  modes.push_back({{"index", 0},
+                   {"label", "LAG1"},
+                   {"kind", "lag"},
+                   {"order", 1},
+                   {"frequency_per_rev", 0.7},
+                   {"in_basis", true},
+                   {"shape", shape({0, -0.1, -0.3, -0.6, -2.0}, {0, 0, 0, 0, 0}, {0, 0, 0, 0, 0})}});
+  modes.push_back({{"index", 1},
+                   {"label", "FLAP1"},
+                   {"kind", "flap"},
+                   {"order", 1},
+                   {"frequency_per_rev", 1.1},
+                   {"in_basis", true},
+                   {"shape", shape({0, 0.01, 0.02, 0.03, 0.04}, {0, 0.1, 0.3, 0.6, 1.0}, {0, 0, 0, 0, 0})}});
+  modes.push_back({{"index", 2},
+                   {"label", "TORS1"},
+                   {"kind", "torsion"},
+                   {"order", 1},
+                   {"frequency_per_rev", 3.2},
+                   {"in_basis", true},
+                   {"shape", shape({0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {0, 0.5, 1.0, 1.5, 4.0})}});
+  modes.push_back({{"index", 3},
+                   {"label", "FLAP2"},
+                   {"kind", "flap"},
+                   {"order", 2},
+                   {"frequency_per_rev", 3.4},
+                   {"in_basis", false},
+                   {"shape", shape({0, 0, 0, 0, 0}, {0, -0.3, -0.2, 0.4, 1.0}, {0, 0, 0, 0, 0})}});
+  json curves = json::array();
+  curves.push_back({{"label", "LAG1"}, {"frequency_per_rev", {0.5, 0.55, 0.6, 0.65}}});
+  curves.push_back({{"label", "FLAP1"}, {"frequency_per_rev", {2.0, 2.1, 2.3, 2.5}}});
+  curves.push_back({{"label", "TORS1"}, {"frequency_per_rev", {3.0, 3.1, 3.2, nullptr}}});
+  curves.push_back({{"label", "FLAP2"}, {"frequency_per_rev", {3.3, 3.35, 3.4, 3.5}}});
+  return json{{"schema", "imra-results/1"},
+              {"imra_version", "9.9.9-test"},
+              {"case", "fixture"},
+              {"title", "Fixture blade"},
+              {"deck",
+               {{"path", "decks/fixture.deck"},
+                {"sha256", std::string(64, 'a')},
+                {"units", "NONDIM"},
+                {"files", {"decks/fixture.deck"}}}},
+              {"modal_analysis", {{"pitch_deg", 0.0}, {"speed_ratio", 1.0}}},
+              {"modes", modes},
+              {"modal_basis", {"LAG1", "FLAP1", "TORS1"}},
+              {"fan_plot", {{"speed_ratio", {0.0, 0.5, 1.0, 1.5}}, {"curves", curves}}},
+              {"status", "ok"}};
+}
+
+// A fresh folder per test, removed at the end.
+class TempDir {
+ public:
+  TempDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = fs::temp_directory_path() / ("imra_figures_" + std::string(info->test_suite_name()) + "_" + info->name() +
+                                         "_" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  fs::path path_;
+};
+
+inline void write_text(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Png {
+  int width = 0, height = 0, channels = 0;
+  std::vector<unsigned char> pixels;
+  std::vector<std::pair<std::string, std::string>> text;  // in file order
+  std::string get(const std::string& key) const {
+    for (const auto& [k, v] : text)
+      if (k == key) return v;
+    return "<missing>";
+  }
+};
+
+struct PngBytes {
+  std::string data;
+  size_t pos = 0;
+};
+
+inline void png_read_memory(png_structp png, png_bytep out, png_size_t n) {
+  auto* b = static_cast<PngBytes*>(png_get_io_ptr(png));
+  if (b->pos + n > b->data.size()) png_error(png, "truncated PNG");
+  std::copy(b->data.begin() + static_cast<long>(b->pos), b->data.begin() + static_cast<long>(b->pos + n), out);
+  b->pos += n;
+}
+
+// Decodes a PNG file (read into memory first, so no FILE* lives across setjmp).
+inline Png read_png(const std::string& path) {
+  Png out;
+  PngBytes bytes{slurp(path), 0};
+  if (bytes.data.size() < 8) return out;
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png_create_info_struct(png);
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return Png{};
+  }
+  png_set_read_fn(png, &bytes, png_read_memory);
+  png_read_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
+  out.width = static_cast<int>(png_get_image_width(png, info));
+  out.height = static_cast<int>(png_get_image_height(png, info));
+  out.channels = png_get_channels(png, info);
+  png_bytepp rows = png_get_rows(png, info);
+  for (int r = 0; r < out.height; ++r) out.pixels.insert(out.pixels.end(), rows[r], rows[r] + out.width * out.channels);
+  png_textp texts = nullptr;
+  const int n = png_get_text(png, info, &texts, nullptr);
+  for (int i = 0; i < n; ++i) out.text.emplace_back(texts[i].key, texts[i].text);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return out;
+}
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `imra ARGS` (the build's executable) with an optional environment prefix ("VAR=value").
+inline RunResult run_imra(const std::string& args, const std::string& env = {}) {
+  static int counter = 0;
+  const fs::path base =
+      fs::temp_directory_path() / ("imra_figures_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string cmd = (env.empty() ? std::string() : "env " + env + " ") + "'" + IMRA_EXE + "' " + args + " > '" +
+                          base.string() + ".out' 2> '" + base.string() + ".err'";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(base.string() + ".out");
+  r.err = slurp(base.string() + ".err");
+  fs::remove(base.string() + ".out");
+  fs::remove(base.string() + ".err");
+  return r;
+}
+
+inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
+
+}  // namespace imra::figures::test
