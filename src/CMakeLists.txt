@@ -28,6 +28,7 @@ add_library(imra_core
   fem/fan_plot.cpp
   solve/frequency_tuning.cpp
   solve/static_solution.cpp
+  solve/floquet.cpp
   structure/blade_structural_operator.cpp
   report/atomic_file.cpp
   report/listing.cpp
@@ -35,7 +36,9 @@ add_library(imra_core
   report/run_case.cpp
 )
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(imra_core PUBLIC imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json)
+target_link_libraries(imra_core PUBLIC imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json
+                      SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
+                      SUNDIALS::sunmatrixdense_shared)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)

@@ -1,0 +1,57 @@
+#pragma once
+// Floquet stability of a linear periodic system x' = A(psi) x with period T
+// (2 pi: one rotor revolution in psi = Omega t):
+//   the transition matrix Phi(T) (Phi' = A Phi, Phi(0) = I), integrated column by
+//   column with SUNDIALS CVODE (BDF, dense Newton with the exact Jacobian A) at
+//   tight tolerances, columns in parallel threads;
+//   its eigenvalues Lambda_k (characteristic multipliers) and the characteristic
+//   exponents eta_k = ln(Lambda_k) / T, per rev: Re = damping, Im = frequency
+//   modulo 1/rev (T = 2 pi), the integer ambiguity resolved by an estimate.
+// (doc/theory/floquet.md)
+#include <complex>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace imra::solve {
+
+// Fills A (n x n) at azimuth psi.
+using PeriodicMatrix = std::function<void(double psi, Eigen::MatrixXd& A)>;
+
+struct TransitionOptions {
+  double period = 6.283185307179586;
+  double relative_tolerance = 1e-11;
+  double absolute_tolerance = 1e-13;
+  long max_steps = 200000;
+  int threads = 2;  // columns integrated concurrently
+};
+
+struct TransitionMatrix {
+  Eigen::MatrixXd phi;  // Phi(T)
+  long steps = 0;       // CVODE steps, all columns
+};
+
+// Throws SolverError (with CVODE's message and the column) if CVODE fails.
+TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const TransitionOptions& options = {});
+
+struct CharacteristicExponent {
+  std::complex<double> multiplier;  // Lambda
+  std::complex<double> exponent;    // eta = ln(Lambda) / T; Im in (-1/(2T/2pi), ...] before resolution
+  Eigen::VectorXcd eigenvector;
+};
+
+// Sorted by decreasing real part of the exponent (least stable first).
+std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::MatrixXd& phi, double period = 6.283185307179586);
+
+// The frequency Im(eta) + k 2pi/T (integer k) closest to an estimate (e.g. a
+// rotating natural frequency of the mode): removes the integer ambiguity of ln.
+double resolve_frequency(double imaginary_part, double estimate, double period = 6.283185307179586);
+
+class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace imra::solve
