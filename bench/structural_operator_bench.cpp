@@ -19,6 +19,8 @@
 // tabulated shear law of decks/shear_law_table.dat).
 #include <benchmark/benchmark.h>
 
+#include "model/uniform_rotor.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <array>
@@ -62,20 +64,7 @@ constexpr int kElements = 10;
 // The element timed alone: the 6th of 10 (x in [0.5, 0.6]), all dofs free.
 constexpr int kElementIndex = 5;
 
-model::RotorModel baseline_rotor() {
-  model::RotorModel r;
-  model::SectionProperties p;
-  p.mass = 1.0;
-  p.ei_flap = 0.009963734922;
-  p.ei_lag = 0.02990433356;
-  p.gj = 0.002292111211;
-  p.km2 = 0.025;
-  p.chord = 0.055;
-  model::SectionProperties tip = p;
-  tip.twist = kTwist;
-  r.blade = model::BladeProperties({{0.0, p}, {1.0, tip}});
-  return r;
-}
+model::RotorModel baseline_rotor() { return model::baseline_rotor(kTwist); }
 
 // The smooth deflected shape of amplitude eps over all global dofs.
 Eigen::VectorXd global_shape(const fem::BladeMesh& mesh, double eps) {

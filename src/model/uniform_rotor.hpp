@@ -12,4 +12,22 @@ inline RotorModel uniform_rotor(const SectionProperties& p, double root_offset =
   return r;
 }
 
+// The baseline blade of decks/baseline.deck with the stiffnesses its TUNE cards
+// find, nondimensional (the validation case baseline_units runs the same numbers
+// as decks), with a linear built-in twist from 0 at the root to `tip_twist` (rad).
+inline RotorModel baseline_rotor(double tip_twist = 0.0) {
+  SectionProperties p;
+  p.mass = 1.0;
+  p.ei_flap = 0.009963734922;
+  p.ei_lag = 0.02990433356;
+  p.gj = 0.002292111211;
+  p.km2 = 0.025;
+  p.chord = 0.055;
+  SectionProperties tip = p;
+  tip.twist = tip_twist;
+  RotorModel r;
+  r.blade = BladeProperties({{0.0, p}, {1.0, tip}});
+  return r;
+}
+
 }  // namespace imra::model

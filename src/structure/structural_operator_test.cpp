@@ -9,6 +9,7 @@
 #include <random>
 
 #include "fem/assembly.hpp"
+#include "model/uniform_rotor.hpp"
 #include "solve/static_solution.hpp"
 #include "structure/blade_structural_operator.hpp"
 #include "structure/coordinate_transformation.hpp"
@@ -20,21 +21,7 @@ namespace imra::structure {
 
 namespace {
 
-// The baseline blade (tuned stiffnesses of decks/baseline.deck, nondimensional).
-model::RotorModel baseline(double twist = 0.0) {
-  model::RotorModel r;
-  model::SectionProperties p;
-  p.mass = 1.0;
-  p.ei_flap = 0.009963734922;
-  p.ei_lag = 0.02990433356;
-  p.gj = 0.002292111211;
-  p.km2 = 0.025;
-  p.chord = 0.055;
-  model::SectionProperties tip = p;
-  tip.twist = twist;
-  r.blade = model::BladeProperties({{0.0, p}, {1.0, tip}});
-  return r;
-}
+model::RotorModel baseline(double twist = 0.0) { return model::baseline_rotor(twist); }
 
 model::StructuralOptions options(model::StructuralPathChoice path,
                                  model::JacobianChoice jac = model::JacobianChoice::Automatic) {
