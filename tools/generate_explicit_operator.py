@@ -8,11 +8,14 @@ strain-energy density per unit length
   u = 1/2 [Kvv v''^2 + 2 Kvw v'' w'' + Kww w''^2]
     + 1/2 phi [dKvv v''^2 + 2 dKvw v'' w'' + dKww w''^2]
     + 1/2 GJ (phi' + v'' w')^2 + 1/2 T (v'^2 + w'^2)
+    + 1/2 EA (u' + (v'^2 + w'^2)/2)^2
 
 with the bending stiffnesses K(theta_G) of the pitched section, dK = dK/dtheta
-(the first-order effect of the elastic twist on the principal axes), and the
-prescribed centrifugal tension T (Eq. 53). The generalised forces conjugate to
-e = (v', v'', w', w'', phi, phi') are f = du/de; the analytic Jacobian is
+(the first-order effect of the elastic twist on the principal axes), the
+prescribed centrifugal tension T (Eq. 53; inextensional blade, EA = 0) or the
+axial stiffness EA (extensible blade, T = 0: the tension is EA times the
+moderate-deflection axial strain). The generalised forces conjugate to
+e = (v', v'', w', w'', phi, phi', u') are f = du/de; the analytic Jacobian is
 J = d2u/de2. Both are written as C++ with common subexpressions eliminated.
 
 Usage: python3 tools/generate_explicit_operator.py [-o FILE] [--check]
@@ -29,9 +32,9 @@ HEADER = """#pragma once
 // strain-energy density (doc/theory/structural-operator.md). Do not edit.
 // Regenerate: python3 tools/generate_explicit_operator.py
 //
-// e = (v', v'', w', w'', phi, phi'); c = (Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T).
-// explicit_point_forces:   f = du/de            (6)
-// explicit_point_jacobian: J = d2u/de2, row-major (6 x 6), exact
+// e = (v', v'', w', w'', phi, phi', u'); c = (Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T, EA).
+// explicit_point_forces:   f = du/de            (7)
+// explicit_point_jacobian: J = d2u/de2, row-major (7 x 7), exact
 
 namespace imra::structure::generated {{
 
@@ -49,13 +52,14 @@ inline void explicit_point_jacobian(const double* e, const double* c, double* J)
 
 
 def generate():
-    v1, v2, w1, w2, p0, p1 = sp.symbols("e0 e1 e2 e3 e4 e5", real=True)
-    Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T = sp.symbols("c0 c1 c2 c3 c4 c5 c6 c7", real=True)
-    e = [v1, v2, w1, w2, p0, p1]
+    v1, v2, w1, w2, p0, p1, u1 = sp.symbols("e0 e1 e2 e3 e4 e5 e6", real=True)
+    Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T, EA = sp.symbols("c0 c1 c2 c3 c4 c5 c6 c7 c8", real=True)
+    e = [v1, v2, w1, w2, p0, p1, u1]
     u = (sp.Rational(1, 2) * (Kvv * v2**2 + 2 * Kvw * v2 * w2 + Kww * w2**2)
          + sp.Rational(1, 2) * p0 * (dKvv * v2**2 + 2 * dKvw * v2 * w2 + dKww * w2**2)
          + sp.Rational(1, 2) * GJ * (p1 + v2 * w1)**2
-         + sp.Rational(1, 2) * T * (v1**2 + w1**2))
+         + sp.Rational(1, 2) * T * (v1**2 + w1**2)
+         + sp.Rational(1, 2) * EA * (u1 + sp.Rational(1, 2) * (v1**2 + w1**2))**2)
     f = [sp.expand(sp.diff(u, x)) for x in e]
     J = [[sp.expand(sp.diff(fi, x)) for x in e] for fi in f]
 
@@ -63,19 +67,20 @@ def generate():
         repl, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("t"))
         lines = []
         for s, ex in repl:
-            lines.append(f"  const {scalar} {s} = {sp.ccode(ex)};")
+            lines.append(f"  const auto {s} = {sp.ccode(ex)};")
         for i, ex in enumerate(reduced):
             lines.append(f"  {target}[{i}] = {sp.ccode(ex)};")
         text = "\n".join(lines)
         # x^2 as a product (no pow: cheaper, and valid for any scalar type)
         text = re.sub(r"pow\(([a-z0-9\[\]]+), 2\)", r"(\1*\1)", text)
-        for i in range(8):
+        text = re.sub(r"pow\(([a-z0-9\[\]]+), 3\)", r"(\1*\1*\1)", text)
+        for i in range(9):
             text = text.replace(f"c{i}", f"c[{i}]")
-        for i in range(6):
+        for i in range(7):
             text = text.replace(f"e{i}", f"e[{i}]")
         return text
 
-    flat_J = [J[i][j] for i in range(6) for j in range(6)]
+    flat_J = [J[i][j] for i in range(7) for j in range(7)]
     return HEADER.format(forces=body(f, "f", "T"), jacobian=body(flat_J, "J", "double"))
 
 

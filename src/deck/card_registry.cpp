@@ -229,13 +229,19 @@ std::vector<CardSpec> declare() {
                "SEMIIMP: the same theory with numeric elastic moments inserted in the quadrature (Eq. 11). "
                "IMPLICIT: the fully implicit operator, every ingredient numeric and exact (no ordering scheme), on "
                "the section of the SECTION card. JACOBIAN: AD (automatic differentiation, exact), FD (central "
-               "differences, step FDSTEP (1 + |q|), blank FDSTEP = eps^(1/3)) or ANALYTIC (EXPLICIT only).",
+               "differences, step FDSTEP (1 + |q|), blank FDSTEP = eps^(1/3)) or ANALYTIC (EXPLICIT only). "
+               "TENSION AXIAL adds the axial displacement u (quadratic elements) to the blade model: the modes are "
+               "then computed about the centrifugally stretched state and include axial modes.",
                CardKind::Data, false, 0,
                {choice("PATH", {"EXPLICIT", "SEMIIMP", "IMPLICIT"}, "Structural path.").def("IMPLICIT"),
                 choice("JACOBIAN", {"AD", "FD", "ANALYTIC"}, "Jacobian method.").def("AD"),
                 real("FDSTEP", D::None, "Relative finite-difference step (blank: cube root of machine epsilon).")
                     .gt(0)
-                    .le(0.1)}});
+                    .le(0.1),
+                choice("TENSION", {"CENTRIF", "AXIAL"},
+                       "CENTRIF: inextensional blade, tension from the centrifugal integral (Eq. 53). AXIAL: an "
+                       "axial degree of freedom, the tension from the axial strain (needs EA at every station).")
+                    .def("CENTRIF")}});
 
   r.push_back({"SECTION", "Cross section of the fully implicit path.",
                "The section the fully implicit path integrates stresses over. At every station it is calibrated to "

@@ -19,6 +19,13 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
       diag.error((*c)["JACOBIAN"].where,
                  c->describe("JACOBIAN") + " = ANALYTIC is available for PATH = EXPLICIT only (use AD or FD)",
                  (*c)["JACOBIAN"].width);
+    if (c->text("TENSION") == "AXIAL") {
+      ac.rotor.extensible = true;
+      for (const Card* st : deck.all("BLSTA"))
+        if (!st->has("EA"))
+          diag.error((*st)["EA"].where, st->describe("EA") + " is required when " + c->describe("TENSION") + " = AXIAL",
+                     (*st)["EA"].width);
+    }
     if (c->has("FDSTEP") && o.jacobian != model::JacobianChoice::FiniteDifference)
       diag.warning((*c)["FDSTEP"].where, c->describe("FDSTEP") + " is ignored unless JACOBIAN = FD",
                    (*c)["FDSTEP"].width);
@@ -42,6 +49,8 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
     only(!s.composite || s.shape == model::SectionChoice::Shape::Box, "LAYUP", "needs SHAPE = BOX");
     only(!s.warping || s.shape == model::SectionChoice::Shape::Box, "WARPING", "needs SHAPE = BOX");
     only(!table || s.shape == model::SectionChoice::Shape::Rectangle, "SHEAR", "needs SHAPE = RECT");
+    only(!(ac.rotor.extensible && s.shape == model::SectionChoice::Shape::Box), "SHAPE",
+         "cannot be used with STRUCT TENSION = AXIAL: a box cannot be calibrated to EA as well (use RECT or ELLIPSE)");
     if ((*c)["PLY"].given && !s.composite)
       diag.warning((*c)["PLY"].where, c->describe("PLY") + " is ignored unless LAYUP = COMP", (*c)["PLY"].width);
     if (s.composite) {

@@ -15,8 +15,8 @@ void sym(ElementMatrix& K, double c, const Vec& a, const Vec& b) { K.noalias() +
 void outer(ElementMatrix& K, double c, const Vec& a) { K.noalias() += c * a * a.transpose(); }
 }  // namespace
 
-ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const CentrifugalTension& tension,
-                                      double x0, double x1, double pitch) {
+ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const TensionField& tension, double x0,
+                                      double x1, double pitch) {
   ElementMatrices E;
   const double l = x1 - x0;
   std::vector<double> cuts{x0};
@@ -67,6 +67,32 @@ ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const Cent
     }
   }
   return E;
+}
+
+AxialElementMatrices axial_element_matrices(const model::RotorModel& rotor, double x0, double x1) {
+  AxialElementMatrices A;
+  const double l = x1 - x0;
+  std::vector<double> cuts{x0};
+  for (double b : rotor.blade.breakpoints(x0, x1)) cuts.push_back(b);
+  cuts.push_back(x1);
+  const QuadratureRule& q = gauss_legendre(kGaussPoints);
+  for (size_t piece = 1; piece < cuts.size(); ++piece) {
+    const double a = cuts[piece - 1], b = cuts[piece];
+    for (size_t g = 0; g < q.points.size(); ++g) {
+      const double x = a + (b - a) * q.points[g], wq = (b - a) * q.weights[g];
+      const HermiteValues H = hermite_cubic((x - x0) / l, l);
+      const model::SectionProperties sp = rotor.blade.at(x);
+      for (int i = 0; i < 4; ++i) {
+        A.load[i] += wq * sp.mass * x * H.h[i];
+        for (int j = 0; j < 4; ++j) {
+          A.mass(i, j) += wq * sp.mass * H.h[i] * H.h[j];
+          A.inertial(i, j) -= wq * sp.mass * H.h[i] * H.h[j];
+          A.elastic(i, j) += wq * sp.ea * H.dh[i] * H.dh[j];
+        }
+      }
+    }
+  }
+  return A;
 }
 
 }  // namespace imra::fem

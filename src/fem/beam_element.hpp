@@ -9,6 +9,7 @@
 // The rotational part is per Omega^2 (nondimensional Omega = 1), so that a
 // rotor speed ratio r scales it by r^2.
 #include <Eigen/Dense>
+#include <functional>
 
 #include "fem/blade_mesh.hpp"
 #include "fem/centrifugal_tension.hpp"
@@ -34,7 +35,21 @@ struct ElementMatrices {
 // functions of the twist are not polynomial, so 6 points are used.
 inline constexpr int kGaussPoints = 6;
 
-ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const CentrifugalTension& tension,
-                                      double x0, double x1, double pitch);
+// `tension(x)`: the tension per Omega^2 (the centrifugal integral of Eq. 53, or
+// the axial prestress of an extensible blade).
+using TensionField = std::function<double(double)>;
+
+ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const TensionField& tension, double x0,
+                                      double x1, double pitch);
+
+// The axial degree of freedom (Hermite cubic u: u1, u1', u2, u2'):
+//   T = 1/2 int m udot^2,  U = 1/2 int EA u'^2,  per Omega^2: -1/2 int m u^2 (centrifugal
+//   softening of the axial motion) and the centrifugal load int m x N (x measured from the
+//   rotation axis), concentrated masses included.
+struct AxialElementMatrices {
+  Eigen::Matrix4d mass = Eigen::Matrix4d::Zero(), elastic = Eigen::Matrix4d::Zero(), inertial = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d load = Eigen::Vector4d::Zero();
+};
+AxialElementMatrices axial_element_matrices(const model::RotorModel& rotor, double x0, double x1);
 
 }  // namespace imra::fem

@@ -5,7 +5,7 @@
 
 namespace imra::fem {
 
-BladeMesh::BladeMesh(double root, double tip, int n) {
+BladeMesh::BladeMesh(double root, double tip, int n, bool axial) : axial_(axial) {
   if (n < 1 || !(tip > root)) throw std::invalid_argument("BladeMesh: need tip > root and n >= 1");
   for (int i = 0; i <= n; ++i) nodes_.push_back(root + (tip - root) * i / n);
   nodes_.back() = tip;

@@ -16,7 +16,9 @@ FanPlotData fan_plot(const model::RotorModel& rotor, int n_elements, double pitc
   for (int k = 0; k <= req.steps; ++k) {
     const double r = req.speed_min + (req.speed_max - req.speed_min) * k / req.steps;
     out.speed_ratio.push_back(r);
-    const ModalSolution s = rotating_modes(rotor, nominal.matrices, r);
+    // an extensible blade's prestress depends on the speed: reassemble it
+    const ModalSolution s = rotor.extensible ? rotating_modes(rotor, n_elements, pitch, r)
+                                             : rotating_modes(rotor, nominal.matrices, r);
     for (auto& c : out.curves) {
       const Mode* m = find_mode(s, c.label);
       c.frequency.push_back(m ? m->frequency : std::numeric_limits<double>::quiet_NaN());

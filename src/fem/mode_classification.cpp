@@ -9,6 +9,7 @@ std::string kind_name(ModeKind k) {
     case ModeKind::Lag: return "lag";
     case ModeKind::Flap: return "flap";
     case ModeKind::Torsion: return "torsion";
+    case ModeKind::Axial: return "axial";
   }
   return "?";
 }
@@ -18,13 +19,16 @@ std::string kind_prefix(ModeKind k) {
     case ModeKind::Lag: return "LAG";
     case ModeKind::Flap: return "FLAP";
     case ModeKind::Torsion: return "TORS";
+    case ModeKind::Axial: return "AXIAL";
   }
   return "?";
 }
 
 namespace {
-// Field of a global dof: 0 lag (v, v'), 1 flap (w, w'), 2 torsion (phi, mid nodes).
+// Field of a global dof: 0 lag (v, v'), 1 flap (w, w'), 2 torsion (phi, mid
+// nodes), 3 axial (u, after the torsion mid nodes).
 int field_of(const BladeMesh& mesh, int g) {
+  if (g >= 5 * mesh.n_nodes() + mesh.n_elements()) return 3;
   if (g >= 5 * mesh.n_nodes()) return 2;
   switch (g % 5) {
     case 0:
@@ -35,29 +39,29 @@ int field_of(const BladeMesh& mesh, int g) {
   }
 }
 
-std::array<double, 3> block_fractions(const BladeMatrices& bm, const Eigen::MatrixXd& A, const Eigen::VectorXd& q) {
-  std::array<double, 3> e{0, 0, 0};
+EnergyFractions block_fractions(const BladeMatrices& bm, const Eigen::MatrixXd& A, const Eigen::VectorXd& q) {
+  EnergyFractions e{0, 0, 0, 0};
   const int n = static_cast<int>(bm.free_dofs.size());
   std::vector<int> f(static_cast<size_t>(n));
   for (int i = 0; i < n; ++i) f[static_cast<size_t>(i)] = field_of(bm.mesh, bm.free_dofs[static_cast<size_t>(i)]);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       if (f[static_cast<size_t>(i)] == f[static_cast<size_t>(j)]) e[static_cast<size_t>(f[static_cast<size_t>(i)])] += q[i] * A(i, j) * q[j];
-  double s = std::max(1e-300, std::abs(e[0]) + std::abs(e[1]) + std::abs(e[2]));
+  double s = std::max(1e-300, std::abs(e[0]) + std::abs(e[1]) + std::abs(e[2]) + std::abs(e[3]));
   for (auto& v : e) v = std::abs(v) / s;
   return e;
 }
 }  // namespace
 
-std::array<double, 3> kinetic_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& q) {
+EnergyFractions kinetic_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& q) {
   return block_fractions(bm, bm.mass, q);
 }
 
-std::array<double, 3> strain_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& q) {
+EnergyFractions strain_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& q) {
   return block_fractions(bm, bm.elastic, q);
 }
 
-ModeKind dominant_kind(const std::array<double, 3>& f) {
+ModeKind dominant_kind(const EnergyFractions& f) {
   return static_cast<ModeKind>(std::max_element(f.begin(), f.end()) - f.begin());
 }
 

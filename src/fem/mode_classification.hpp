@@ -11,17 +11,19 @@
 
 namespace imra::fem {
 
-enum class ModeKind { Lag = 0, Flap = 1, Torsion = 2 };
+enum class ModeKind { Lag = 0, Flap = 1, Torsion = 2, Axial = 3 };
+inline constexpr int kModeKinds = 4;
+using EnergyFractions = std::array<double, kModeKinds>;  // lag, flap, torsion, axial
 
-std::string kind_name(ModeKind k);       // "lag", "flap", "torsion"
-std::string kind_prefix(ModeKind k);     // "LAG", "FLAP", "TORS"
+std::string kind_name(ModeKind k);       // "lag", "flap", "torsion", "axial"
+std::string kind_prefix(ModeKind k);     // "LAG", "FLAP", "TORS", "AXIAL"
 
-// Fractions (lag, flap, torsion) of q^T M q carried by the diagonal blocks of
-// each field; they sum to 1 (cross terms of the c.g. offset are left out).
-std::array<double, 3> kinetic_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& reduced_shape);
+// Fractions (lag, flap, torsion, axial) of q^T M q carried by the diagonal blocks
+// of each field; they sum to 1 (cross terms of the c.g. offset are left out).
+EnergyFractions kinetic_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& reduced_shape);
 // Same split of q^T K_elastic q (for the structural damping of a mode).
-std::array<double, 3> strain_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& reduced_shape);
+EnergyFractions strain_energy_fractions(const BladeMatrices& bm, const Eigen::VectorXd& reduced_shape);
 
-ModeKind dominant_kind(const std::array<double, 3>& fractions);
+ModeKind dominant_kind(const EnergyFractions& fractions);
 
 }  // namespace imra::fem

@@ -6,7 +6,7 @@
 namespace imra::fem {
 
 ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio) {
-  return rotating_modes(rotor, assemble_blade(rotor, n_elements, pitch), speed_ratio);
+  return rotating_modes(rotor, assemble_blade(rotor, n_elements, pitch, speed_ratio), speed_ratio);
 }
 
 ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matrices, double speed_ratio) {
@@ -17,7 +17,7 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
   if (es.info() != Eigen::Success)
     throw std::runtime_error("rotating modes: generalised eigenproblem failed (mass matrix not positive definite?)");
 
-  std::array<int, 3> count{0, 0, 0};
+  std::array<int, kModeKinds> count{0, 0, 0, 0};
   const auto& g = rotor.damping;
   for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
     Mode m;
@@ -34,7 +34,7 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
     // Sign: the dominant field's tip displacement (or largest entry) positive.
     const int tip = bm.mesh.n_nodes() - 1;
     const NodeDof d = m.kind == ModeKind::Lag ? NodeDof::V : m.kind == ModeKind::Flap ? NodeDof::W : NodeDof::Phi;
-    double ref = full[bm.mesh.node_dof(tip, d)];
+    double ref = m.kind == ModeKind::Axial ? full[bm.mesh.axial_node_dof(tip)] : full[bm.mesh.node_dof(tip, d)];
     if (std::abs(ref) < 1e-8 * full.cwiseAbs().maxCoeff()) {
       Eigen::Index imax;
       full.cwiseAbs().maxCoeff(&imax);
@@ -48,7 +48,7 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
 }
 
 std::vector<int> select_modal_basis(const ModalSolution& s, const model::ModeSelection& sel) {
-  std::array<int, 3> want{sel.n_lag, sel.n_flap, sel.n_torsion}, have{0, 0, 0};
+  std::array<int, kModeKinds> want{sel.n_lag, sel.n_flap, sel.n_torsion, 0}, have{0, 0, 0, 0};
   std::vector<int> basis;
   for (size_t i = 0; i < s.modes.size(); ++i) {
     const size_t k = static_cast<size_t>(s.modes[i].kind);
@@ -57,7 +57,7 @@ std::vector<int> select_modal_basis(const ModalSolution& s, const model::ModeSel
       basis.push_back(static_cast<int>(i));
     }
   }
-  for (size_t k = 0; k < 3; ++k)
+  for (size_t k = 0; k < kModeKinds; ++k)
     if (have[k] < want[k])
       throw std::runtime_error("modal basis: " + std::to_string(want[k]) + " " + kind_name(static_cast<ModeKind>(k)) +
                                " modes requested but the mesh has only " + std::to_string(have[k]) +

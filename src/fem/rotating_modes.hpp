@@ -20,7 +20,7 @@ struct Mode {
   int order = 1;              // n-th mode of its kind
   double omega_squared = 0;   // (omega / Omega_0)^2; negative = divergent
   double frequency = 0;       // omega / Omega_0 (per nominal rev); sign of omega_squared kept
-  std::array<double, 3> kinetic_fractions{};  // lag, flap, torsion
+  EnergyFractions kinetic_fractions{};  // lag, flap, torsion, axial
   double structural_damping_ratio = 0;        // zeta from the DAMP card, g/2 weighted by strain energy
   Eigen::VectorXd shape;      // global dofs (zeros at constraints), unit generalised mass
 };
@@ -33,7 +33,8 @@ struct ModalSolution {
 
 // Solves at rotor speed ratio r (1 = nominal) and collective `pitch` (rad).
 ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio = 1.0);
-// The same from matrices already assembled (the fan plot reuses them: K(r) = K_e + r^2 K_r).
+// The same from matrices already assembled (the fan plot reuses them: K(r) = K_e + r^2 K_r;
+// an extensible blade's prestress is exact only at the matrices' own speed ratio).
 ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matrices, double speed_ratio);
 
 // The modes kept in the basis [Phi]: the lowest n_lag lag, n_flap flap and

@@ -60,6 +60,9 @@ struct RotorModel {
   LinearAirfoil airfoil;
   FlightCondition flight;
   double air_density = 0.0;   // rho R^2 / m0 (derived from the Lock number when given)
+  // Axial degree of freedom (STRUCT TENSION AXIAL): the blade stretches and the
+  // tension comes from the axial strain; false: inextensional, T of Eq. 53.
+  bool extensible = false;
   ReferenceScales scales;
 
   double flexible_length() const { return radius - root_offset; }

@@ -115,13 +115,15 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
   }
 
   heading(o, "6. ROTATING COUPLED MODES (in vacuum)");
-  o << "   #  label    freq/rev       Hz    KE lag  KE flap KE tors  zeta_s  basis\n";
+  o << "   #  label    freq/rev       Hz    KE lag  KE flap KE tors" << (rm.extensible ? " KE axial" : "")
+    << "  zeta_s  basis\n";
   for (int i : reported_modes(r)) {
     const auto& m = r.modes.modes[static_cast<size_t>(i)];
     const bool in = std::find(r.basis.begin(), r.basis.end(), i) != r.basis.end();
     o << f("%4.0f", i + 1.0) << "  " << pad(m.label, 7) << f("%9.5f", m.frequency) << "  "
       << (rm.scales.dimensional ? f("%8.3f", m.frequency * rm.scales.omega / (2 * std::numbers::pi)) : "       -")
       << f("%9.4f", m.kinetic_fractions[0]) << f("%9.4f", m.kinetic_fractions[1]) << f("%9.4f", m.kinetic_fractions[2])
+      << (rm.extensible ? f("%9.4f", m.kinetic_fractions[3]) : std::string())
       << f("%8.4f", m.structural_damping_ratio) << (in ? "   *" : "") << (m.omega_squared < 0 ? "  DIVERGENT" : "")
       << "\n";
   }

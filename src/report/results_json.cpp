@@ -87,7 +87,8 @@ json results_json(const CaseResults& r) {
                      {"frequency_hz", rm.scales.dimensional ? number(m.frequency * rm.scales.omega / (2 * std::numbers::pi))
                                                             : json(nullptr)},
                      {"kinetic_energy_fraction",
-                      {{"lag", m.kinetic_fractions[0]}, {"flap", m.kinetic_fractions[1]}, {"torsion", m.kinetic_fractions[2]}}},
+                      {{"lag", m.kinetic_fractions[0]}, {"flap", m.kinetic_fractions[1]}, {"torsion", m.kinetic_fractions[2]},
+                       {"axial", m.kinetic_fractions[3]}}},
                      {"structural_damping_ratio", m.structural_damping_ratio},
                      {"in_basis", in_basis},
                      {"shape", shape_json(r.modes.matrices.mesh, m.shape)}});

@@ -50,7 +50,8 @@ StaticResult solve_static(const model::RotorModel& rotor, int n_elements, const 
     for (int it = 0; it < kStaticMaxIterations; ++it) {
       Eigen::VectorXd F;
       const Eigen::MatrixXd K = op.jacobian(q, &F) + Kin;
-      const Eigen::VectorXd R = F + Kin * q - lambda * P;
+      // an extensible blade carries the centrifugal axial load as an applied load
+      const Eigen::VectorXd R = F + Kin * q - r * r * bm.axial_load - lambda * P;
       const double res = R.norm() / pn;
       out.history.push_back({step, it, res});
       if (!std::isfinite(res)) break;
@@ -58,7 +59,16 @@ StaticResult solve_static(const model::RotorModel& rotor, int n_elements, const 
         ok = true;
         break;
       }
-      q -= K.partialPivLu().solve(R);
+      const Eigen::VectorXd dq = K.partialPivLu().solve(R);
+      q -= dq;
+      // A stiff axial field puts a round-off floor (about eps ||K|| ||q||) under
+      // ||R||: a Newton correction ten orders of magnitude below the solution is
+      // converged in displacement (the history shows the residual floor).
+      if (dq.norm() <= kStaticStepTolerance * q.norm()) {
+        out.history.push_back({step, it + 1, res});
+        ok = true;
+        break;
+      }
     }
   }
   out.converged = ok;

@@ -10,7 +10,8 @@
 
 namespace imra::structure {
 
-static_assert(kElementDofs == fem::kElementDofs, "structure and fem must agree on the element dofs");
+static_assert(kAxialDof0 == fem::kElementDofs && kElementDofs == fem::kElementDofs + 4,
+              "the structural element is the foundation's element plus the four axial dofs");
 
 StructuralPath to_structure(model::StructuralPathChoice p) {
   switch (p) {
@@ -31,20 +32,23 @@ JacobianMethod to_structure(model::JacobianChoice j) {
 }
 
 const SectionModel* BladeStructuralOperator::section_for(const model::SectionProperties& p,
-                                                         const model::SectionChoice& c) {
-  const auto key = std::make_tuple(p.ei_flap, p.ei_lag, p.gj, p.chord);
+                                                         const model::SectionChoice& c, bool extensible) {
+  const auto key = std::make_tuple(p.ei_flap, p.ei_lag, p.gj, p.chord, extensible ? p.ea : 0.0);
   if (auto it = section_cache_.find(key); it != section_cache_.end()) return it->second;
   const StationStiffness k{p.ei_flap, p.ei_lag, p.gj};
   const double width = c.width_ratio * p.chord;
   std::unique_ptr<SectionModel> s;
   switch (c.shape) {
     case model::SectionChoice::Shape::Rectangle:
-      s = std::make_unique<SectionModel>(equivalent_rectangle(k, width, c.shear_table));
+      s = std::make_unique<SectionModel>(extensible ? axial_rectangle(k, p.ea, c.shear_table)
+                                                    : equivalent_rectangle(k, width, c.shear_table));
       break;
     case model::SectionChoice::Shape::Ellipse:
-      s = std::make_unique<SectionModel>(equivalent_ellipse(k, width));
+      s = std::make_unique<SectionModel>(extensible ? axial_ellipse(k, p.ea) : equivalent_ellipse(k, width));
       break;
     case model::SectionChoice::Shape::Box: {
+      if (extensible)
+        throw std::invalid_argument("a BOX section cannot also be calibrated to EA: with TENSION AXIAL use RECT or ELLIPSE");
       BoxSpec b;
       b.width = width;
       b.t1 = c.t1_ratio * p.chord;
@@ -101,6 +105,9 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
           p.B[kWx][4 + i] = H.dh[i], p.B[kWxx][4 + i] = H.d2h[i], p.B[kWxxx][4 + i] = d3h[i];
         }
         for (int i = 0; i < 3; ++i) p.B[kPhi][8 + i] = N.n[i], p.B[kPhix][8 + i] = N.dn[i], p.B[kPhixx][8 + i] = d2n[i];
+        if (rotor.extensible)
+          for (int i = 0; i < 4; ++i)
+            p.B[kUx][kAxialDof0 + i] = H.dh[i], p.B[kUxx][kAxialDof0 + i] = H.d2h[i], p.B[kUxxx][kAxialDof0 + i] = d3h[i];
         const model::SectionProperties sp = rotor.blade.at(x);
         const double th = pitch + sp.twist, c = std::cos(th), sn = std::sin(th);
         p.kvv = sp.ei_lag * c * c + sp.ei_flap * sn * sn;
@@ -110,16 +117,23 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
         p.dkww = (sp.ei_lag - sp.ei_flap) * std::sin(2 * th);
         p.dkvw = (sp.ei_lag - sp.ei_flap) * std::cos(2 * th);
         p.gj = sp.gj;
-        p.tension = speed_ratio * speed_ratio * tension(x);
+        p.extensible = rotor.extensible;
+        p.ea = sp.ea;
+        p.tension = rotor.extensible ? 0.0 : speed_ratio * speed_ratio * tension(x);
         p.pitch = {th, twist_x, 0.0};
-        if (implicit) p.section = section_for(sp, options.section);
+        if (implicit) p.section = section_for(sp, options.section, rotor.extensible);
         g.points.push_back(p);
       }
     }
     elements_.push_back(std::move(g));
     std::array<int, kElementDofs> idx{};
+    idx.fill(-1);
     const auto dofs = mesh.element_dofs(e);
-    for (int i = 0; i < kElementDofs; ++i) idx[i] = matrices_.reduced_of[static_cast<size_t>(dofs[i])];
+    for (int i = 0; i < kAxialDof0; ++i) idx[i] = matrices_.reduced_of[static_cast<size_t>(dofs[i])];
+    if (mesh.axial()) {
+      const auto ax = mesh.axial_element_dofs(e);
+      for (int i = 0; i < 4; ++i) idx[kAxialDof0 + i] = matrices_.reduced_of[static_cast<size_t>(ax[i])];
+    }
     element_free_.push_back(idx);
   }
   auto spring = [&](fem::NodeDof d, double k) {

@@ -58,9 +58,9 @@ class BladeStructuralOperator {
   std::vector<std::array<int, kElementDofs>> element_free_;  // free index per local dof, -1 if constrained
   std::vector<std::pair<int, double>> springs_;              // (free index, stiffness)
   std::vector<std::unique_ptr<SectionModel>> sections_;
-  std::map<std::tuple<double, double, double, double>, const SectionModel*> section_cache_;
+  std::map<std::tuple<double, double, double, double, double>, const SectionModel*> section_cache_;
 
-  const SectionModel* section_for(const model::SectionProperties& p, const model::SectionChoice& c);
+  const SectionModel* section_for(const model::SectionProperties& p, const model::SectionChoice& c, bool extensible);
 };
 
 }  // namespace imra::structure

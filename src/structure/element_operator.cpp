@@ -26,10 +26,10 @@ std::string jacobian_name(JacobianMethod j) {
 
 double default_fd_step() { return std::cbrt(std::numeric_limits<double>::epsilon()); }
 
-void explicit_force_jacobian(const OperatorPoint& p, const LocalKinematics<double>& e, double J[36]) {
-  double c[8];
+void explicit_force_jacobian(const OperatorPoint& p, const LocalKinematics<double>& e, double J[49]) {
+  double c[9];
   explicit_coefficients(p, c);
-  const double ee[6] = {e[kVx], e[kVxx], e[kWx], e[kWxx], e[kPhi], e[kPhix]};
+  const double ee[7] = {e[kVx], e[kVxx], e[kWx], e[kWxx], e[kPhi], e[kPhix], e[kUx]};
   generated::explicit_point_jacobian(ee, c, J);
 }
 
@@ -50,7 +50,7 @@ void ElementStructuralOperator::jet_jacobian(const ElementGeometry& g, const dou
 void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) {
   using D1 = Dual<double, kLocalVars>;
   using D2 = Dual<D1, kLocalVars>;
-  using J4 = ceres::Jet<double, 4>;
+  using J5 = ceres::Jet<double, 5>;
   constexpr int n = kElementDofs, m = kLocalVars;
   for (int i = 0; i < n; ++i) F[i] = 0.0;
   for (int i = 0; i < n * n; ++i) K[i] = 0.0;
@@ -65,37 +65,39 @@ void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* 
       d.v[static_cast<size_t>(k)] = D1(1.0);
       ed[k] = d;
     }
-    const GeneralizedStrains<D2> g2 = exact_generalized_strains(ed, p.pitch);
-    const D2* gs[4] = {&g2.kappa_y, &g2.kappa_z, &g2.tau, &g2.tau_x};
-    double dg[4][m], d2g[4][m][m];
-    for (int j = 0; j < 4; ++j)
+    const GeneralizedStrains<D2> g2 = exact_generalized_strains(ed, p.pitch, p.extensible);
+    const D2* gs[5] = {&g2.kappa_y, &g2.kappa_z, &g2.tau, &g2.tau_x, &g2.stretch};
+    double dg[5][m], d2g[5][m][m];
+    for (int j = 0; j < 5; ++j)
       for (int k = 0; k < m; ++k) {
         dg[j][k] = gs[j]->v[static_cast<size_t>(k)].a;
         for (int l = 0; l < m; ++l) d2g[j][k][l] = gs[j]->v[static_cast<size_t>(k)].v[static_cast<size_t>(l)];
       }
-    const GeneralizedStrains<J4> gj{J4(gs[0]->a.a, 0), J4(gs[1]->a.a, 1), J4(gs[2]->a.a, 2), J4(gs[3]->a.a, 3)};
-    const std::array<J4, 4> S = section_resultants(*p.section, gj, p.pitch);
+    const GeneralizedStrains<J5> gj{J5(gs[0]->a.a, 0), J5(gs[1]->a.a, 1), J5(gs[2]->a.a, 2), J5(gs[3]->a.a, 3),
+                                    J5(gs[4]->a.a, 4)};
+    const std::array<J5, 5> S = section_resultants(*p.section, gj, p.pitch);
+    const double T = p.extensible ? 0.0 : p.tension;
     double f[m], H[m][m];
     for (int k = 0; k < m; ++k) {
       f[k] = 0.0;
-      for (int j = 0; j < 4; ++j) f[k] += S[j].a * dg[j][k];
+      for (int j = 0; j < 5; ++j) f[k] += S[j].a * dg[j][k];
     }
-    f[kVx] += p.tension * e[kVx];
-    f[kWx] += p.tension * e[kWx];
-    double Cdg[4][m];  // C dg: sum_l C_jl dg_l
-    for (int j = 0; j < 4; ++j)
+    f[kVx] += T * e[kVx];
+    f[kWx] += T * e[kWx];
+    double Cdg[5][m];  // C dg: sum_l C_jl dg_l
+    for (int j = 0; j < 5; ++j)
       for (int k = 0; k < m; ++k) {
         Cdg[j][k] = 0.0;
-        for (int l = 0; l < 4; ++l) Cdg[j][k] += S[j].v[l] * dg[l][k];
+        for (int l = 0; l < 5; ++l) Cdg[j][k] += S[j].v[l] * dg[l][k];
       }
     for (int k = 0; k < m; ++k)
       for (int l = 0; l < m; ++l) {
         double h = 0.0;
-        for (int j = 0; j < 4; ++j) h += dg[j][k] * Cdg[j][l] + S[j].a * d2g[j][k][l];
+        for (int j = 0; j < 5; ++j) h += dg[j][k] * Cdg[j][l] + S[j].a * d2g[j][k][l];
         H[k][l] = h;
       }
-    H[kVx][kVx] += p.tension;
-    H[kWx][kWx] += p.tension;
+    H[kVx][kVx] += T;
+    H[kWx][kWx] += T;
     // F += w B^T f,  K += w B^T H B
     double HB[m][n];
     for (int k = 0; k < m; ++k)
@@ -179,7 +181,7 @@ class PathOperator final : public ElementStructuralOperator {
       // K = int B^T (df/de) B dx with the generated df/de.
       element_loads(g, q, F, PathForces<P>{});
       for (int i = 0; i < kElementDofs * kElementDofs; ++i) K[i] = 0.0;
-      static constexpr int map[6] = {kVx, kVxx, kWx, kWxx, kPhi, kPhix};
+      static constexpr int map[7] = {kVx, kVxx, kWx, kWxx, kPhi, kPhix, kUx};
       for (const OperatorPoint& p : g.points) {
         LocalKinematics<double> e{};
         for (int k = 0; k < kLocalVars; ++k) {
@@ -187,11 +189,11 @@ class PathOperator final : public ElementStructuralOperator {
           for (int i = 0; i < kElementDofs; ++i) s += p.B[k][i] * q[i];
           e[k] = s;
         }
-        double J[36];
+        double J[49];
         explicit_force_jacobian(p, e, J);
-        for (int a = 0; a < 6; ++a)
-          for (int b = 0; b < 6; ++b) {
-            const double jab = J[a * 6 + b];
+        for (int a = 0; a < 7; ++a)
+          for (int b = 0; b < 7; ++b) {
+            const double jab = J[a * 7 + b];
             if (jab == 0.0) continue;
             const auto& Ba = p.B[map[a]];
             const auto& Bb = p.B[map[b]];

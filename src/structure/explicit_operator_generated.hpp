@@ -3,70 +3,97 @@
 // strain-energy density (doc/theory/structural-operator.md). Do not edit.
 // Regenerate: python3 tools/generate_explicit_operator.py
 //
-// e = (v', v'', w', w'', phi, phi'); c = (Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T).
-// explicit_point_forces:   f = du/de            (6)
-// explicit_point_jacobian: J = d2u/de2, row-major (6 x 6), exact
+// e = (v', v'', w', w'', phi, phi', u'); c = (Kvv, Kvw, Kww, dKvv, dKvw, dKww, GJ, T, EA).
+// explicit_point_forces:   f = du/de            (7)
+// explicit_point_jacobian: J = d2u/de2, row-major (7 x 7), exact
 
 namespace imra::structure::generated {
 
 template <typename T>
 void explicit_point_forces(const T* e, const double* c, T* f) {
-  const T t0 = e[1]*e[4];
-  const T t1 = e[3]*e[4];
-  const T t2 = c[6]*e[5];
-  const T t3 = c[6]*e[1];
-  const T t4 = (e[1]*e[1]);
-  f[0] = c[7]*e[0];
-  f[1] = c[0]*e[1] + c[1]*e[3] + c[3]*t0 + c[4]*t1 + (e[2]*e[2])*t3 + e[2]*t2;
-  f[2] = c[6]*e[2]*t4 + c[7]*e[2] + e[1]*t2;
-  f[3] = c[1]*e[1] + c[2]*e[3] + c[4]*t0 + c[5]*t1;
-  f[4] = (1.0/2.0)*c[3]*t4 + c[4]*e[1]*e[3] + (1.0/2.0)*c[5]*(e[3]*e[3]);
-  f[5] = e[2]*t3 + t2;
+  const auto t0 = c[8]*e[6];
+  const auto t1 = (1.0/2.0)*c[8];
+  const auto t2 = (e[2]*e[2]);
+  const auto t3 = t1*t2;
+  const auto t4 = e[1]*e[4];
+  const auto t5 = e[3]*e[4];
+  const auto t6 = c[6]*e[5];
+  const auto t7 = c[6]*e[1];
+  const auto t8 = (e[1]*e[1]);
+  const auto t9 = (e[0]*e[0])*t1;
+  f[0] = c[7]*e[0] + (e[0]*e[0]*e[0])*t1 + e[0]*t0 + e[0]*t3;
+  f[1] = c[0]*e[1] + c[1]*e[3] + c[3]*t4 + c[4]*t5 + e[2]*t6 + t2*t7;
+  f[2] = c[6]*e[2]*t8 + c[7]*e[2] + e[1]*t6 + (e[2]*e[2]*e[2])*t1 + e[2]*t0 + e[2]*t9;
+  f[3] = c[1]*e[1] + c[2]*e[3] + c[4]*t4 + c[5]*t5;
+  f[4] = (1.0/2.0)*c[3]*t8 + c[4]*e[1]*e[3] + (1.0/2.0)*c[5]*(e[3]*e[3]);
+  f[5] = e[2]*t7 + t6;
+  f[6] = t0 + t3 + t9;
 }
 
 inline void explicit_point_jacobian(const double* e, const double* c, double* J) {
-  const double t0 = c[6]*e[2];
-  const double t1 = c[6]*e[5] + 2*e[1]*t0;
-  const double t2 = c[1] + c[4]*e[4];
-  const double t3 = c[3]*e[1] + c[4]*e[3];
-  const double t4 = c[6]*e[1];
-  const double t5 = c[4]*e[1] + c[5]*e[3];
-  J[0] = c[7];
+  const auto t0 = (e[2]*e[2]);
+  const auto t1 = (1.0/2.0)*c[8];
+  const auto t2 = (e[0]*e[0]);
+  const auto t3 = (3.0/2.0)*c[8];
+  const auto t4 = c[7] + c[8]*e[6];
+  const auto t5 = c[8]*e[0];
+  const auto t6 = e[2]*t5;
+  const auto t7 = c[6]*e[2];
+  const auto t8 = c[6]*e[5] + 2*e[1]*t7;
+  const auto t9 = c[1] + c[4]*e[4];
+  const auto t10 = c[3]*e[1] + c[4]*e[3];
+  const auto t11 = c[6]*e[1];
+  const auto t12 = c[8]*e[2];
+  const auto t13 = c[4]*e[1] + c[5]*e[3];
+  J[0] = t0*t1 + t2*t3 + t4;
   J[1] = 0;
-  J[2] = 0;
+  J[2] = t6;
   J[3] = 0;
   J[4] = 0;
   J[5] = 0;
-  J[6] = 0;
-  J[7] = c[0] + c[3]*e[4] + c[6]*(e[2]*e[2]);
-  J[8] = t1;
-  J[9] = t2;
-  J[10] = t3;
-  J[11] = t0;
-  J[12] = 0;
-  J[13] = t1;
-  J[14] = c[6]*(e[1]*e[1]) + c[7];
-  J[15] = 0;
-  J[16] = 0;
-  J[17] = t4;
+  J[6] = t5;
+  J[7] = 0;
+  J[8] = c[0] + c[3]*e[4] + c[6]*t0;
+  J[9] = t8;
+  J[10] = t9;
+  J[11] = t10;
+  J[12] = t7;
+  J[13] = 0;
+  J[14] = t6;
+  J[15] = t8;
+  J[16] = c[6]*(e[1]*e[1]) + t0*t3 + t1*t2 + t4;
+  J[17] = 0;
   J[18] = 0;
-  J[19] = t2;
-  J[20] = 0;
-  J[21] = c[2] + c[5]*e[4];
-  J[22] = t5;
+  J[19] = t11;
+  J[20] = t12;
+  J[21] = 0;
+  J[22] = t9;
   J[23] = 0;
-  J[24] = 0;
-  J[25] = t3;
+  J[24] = c[2] + c[5]*e[4];
+  J[25] = t13;
   J[26] = 0;
-  J[27] = t5;
+  J[27] = 0;
   J[28] = 0;
-  J[29] = 0;
+  J[29] = t10;
   J[30] = 0;
-  J[31] = t0;
-  J[32] = t4;
+  J[31] = t13;
+  J[32] = 0;
   J[33] = 0;
   J[34] = 0;
-  J[35] = c[6];
+  J[35] = 0;
+  J[36] = t7;
+  J[37] = t11;
+  J[38] = 0;
+  J[39] = 0;
+  J[40] = c[6];
+  J[41] = 0;
+  J[42] = t5;
+  J[43] = 0;
+  J[44] = t12;
+  J[45] = 0;
+  J[46] = 0;
+  J[47] = 0;
+  J[48] = c[8];
 }
 
 }  // namespace imra::structure::generated

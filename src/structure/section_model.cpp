@@ -102,6 +102,24 @@ SectionModel equivalent_ellipse(const StationStiffness& k, double width) {
   return SectionModel(g, {{0, IsotropicLinearLaw{E, G}}});
 }
 
+SectionModel axial_rectangle(const StationStiffness& k, double ea,
+                             const std::optional<std::vector<std::pair<double, double>>>& shear_table) {
+  if (!(ea > 0)) throw std::invalid_argument("axial_rectangle: EA must be > 0");
+  const double b = std::sqrt(12.0 * k.ei_lag / ea), h = std::sqrt(12.0 * k.ei_flap / ea);
+  const double E = ea / (b * h);
+  const double G = k.gj / (b * h * (b * b + h * h) / 12.0);
+  return SectionModel(solid_rectangle(b, h, 0), {{0, isotropic_or_table(E, G, shear_table)}});
+}
+
+SectionModel axial_ellipse(const StationStiffness& k, double ea) {
+  if (!(ea > 0)) throw std::invalid_argument("axial_ellipse: EA must be > 0");
+  CrossSection g = ellipse(2.0 * std::sqrt(k.ei_lag / ea), 2.0 * std::sqrt(k.ei_flap / ea), 64, 0);
+  // the 64-gon's own moments fix E (from EI_flap) and G; its EA then differs from
+  // the ellipse's by the polygon's area defect only (< 0.2 %)
+  const double Iyy = moment(g, 2, 0), Izz = moment(g, 0, 2);
+  return SectionModel(g, {{0, IsotropicLinearLaw{k.ei_flap / Izz, k.gj / (Iyy + Izz)}}});
+}
+
 namespace {
 std::map<int, StressStrainLaw> box_laws(const BoxSpec& s, double sE, double sG, double E_iso, double G_iso) {
   if (s.isotropic) return {{0, IsotropicLinearLaw{E_iso * sE, G_iso * sG}}};

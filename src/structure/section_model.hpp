@@ -78,6 +78,12 @@ struct StationStiffness {
 SectionModel equivalent_rectangle(const StationStiffness& k, double width,
                                   const std::optional<std::vector<std::pair<double, double>>>& shear_table = {});
 SectionModel equivalent_ellipse(const StationStiffness& k, double width);
+// Extensible blades: the section must also give EA, which fixes its size: a
+// rectangle with b^2 = 12 EI_lag / EA, h^2 = 12 EI_flap / EA and E = EA / (b h);
+// an ellipse with semi-axes 2 sqrt(EI_lag / EA), 2 sqrt(EI_flap / EA).
+SectionModel axial_rectangle(const StationStiffness& k, double ea,
+                             const std::optional<std::vector<std::pair<double, double>>>& shear_table = {});
+SectionModel axial_ellipse(const StationStiffness& k, double ea);
 
 // Composite box (Example III, Fig. 4): top and bottom flanges and the outer
 // halves of the side walls at 0 deg, the inner halves at `ply_angle`; lamina

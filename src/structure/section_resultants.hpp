@@ -1,11 +1,11 @@
 #pragma once
 // Section resultants of the fully implicit path: the generalised stresses
-// conjugate to the exact generalised strains g = (kappa_y, kappa_z, tau, tau_x),
+// conjugate to the exact generalised strains g = (kappa_y, kappa_z, tau, tau_x, L),
 //   Sigma_j = int_A ( sigma_xx d eps_xx/d g_j + tau_xy d gamma_xy/d g_j + tau_xz d gamma_xz/d g_j ) dA,
 // so that the virtual work of the section is Sigma . delta g. The strains come
 // from the base vectors of the deformed blade (Eqs. 15-18, 64) written as
 // polynomials in (y0, z0) (doc/theory/structural-operator.md):
-//   G_x = A e'_x + B e'_y + C e'_z,   A = 1 + dtau_x phi~ - y0 kappa_y - z0 kappa_z,
+//   G_x = A e'_x + B e'_y + C e'_z,   A = L + dtau_x phi~ - y0 kappa_y - z0 kappa_z,
 //   B = dtau phi~ kappa_y - z0 tau,   C = dtau phi~ kappa_z + y0 tau,
 //   G_y = e'_y + dtau beta z0 e'_x,   G_z = e'_z + dtau beta y0 e'_x,
 //   eps_xx = (G_x.G_x - G0_x.G0_x)/2,  gamma_xy = G_x.G_y - G0_x.G0_y,  gamma_xz = G_x.G_z - G0_x.G0_z
@@ -20,7 +20,7 @@ namespace imra::structure {
 
 // D = 8 with warping (integrands up to degree 8), 4 without (degree 4).
 template <typename T, int Degree>
-std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const GeneralizedStrains<T>& g,
+std::array<T, 5> section_resultants_of_degree(const SectionModel& sec, const GeneralizedStrains<T>& g,
                                               const GeometricPitch& p) {
   using P = SectionPolynomial<T, Degree>;
   const double beta = sec.warping_beta();
@@ -32,7 +32,7 @@ std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const Gen
   const P zero;
   const P phit = warp ? P::monomial(T(beta), 1, 1) : zero;
 
-  P A = one - g.kappa_y * y - g.kappa_z * z;
+  P A = g.stretch * one - g.kappa_y * y - g.kappa_z * z;
   P B = -1.0 * (g.tau * z);
   P C = g.tau * y;
   if (warp) {
@@ -49,11 +49,11 @@ std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const Gen
     gxz = gxz + (beta * dtau) * (y * A);
   }
   // d/dg_j of A, B, C (j = kappa_y, kappa_z, tau, tau_x) and of dtau.
-  std::array<P, 4> dA{-1.0 * y, -1.0 * z, zero, warp ? phit : zero};
-  std::array<P, 4> dB{warp ? dtau * phit : zero, zero, (warp ? g.kappa_y * phit : zero) - z, zero};
-  std::array<P, 4> dC{zero, warp ? dtau * phit : zero, (warp ? g.kappa_z * phit : zero) + y, zero};
-  std::array<P, 4> deps, dgxy, dgxz;
-  for (int j = 0; j < 4; ++j) {
+  std::array<P, 5> dA{-1.0 * y, -1.0 * z, zero, warp ? phit : zero, one};
+  std::array<P, 5> dB{warp ? dtau * phit : zero, zero, (warp ? g.kappa_y * phit : zero) - z, zero, zero};
+  std::array<P, 5> dC{zero, warp ? dtau * phit : zero, (warp ? g.kappa_z * phit : zero) + y, zero, zero};
+  std::array<P, 5> deps, dgxy, dgxz;
+  for (int j = 0; j < 5; ++j) {
     deps[j] = A * dA[j] + B * dB[j] + C * dC[j];
     dgxy[j] = dB[j];
     dgxz[j] = dC[j];
@@ -64,13 +64,13 @@ std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const Gen
     }
   }
 
-  std::array<T, 4> S{T(0.0), T(0.0), T(0.0), T(0.0)};
+  std::array<T, 5> S{T(0.0), T(0.0), T(0.0), T(0.0), T(0.0)};
   for (const auto& b : sec.linear_blocks()) {
     const auto& D = b.D;
     const P sxx = D[0] * eps + D[1] * gxy + D[2] * gxz;
     const P txy = D[3] * eps + D[4] * gxy + D[5] * gxz;
     const P txz = D[6] * eps + D[7] * gxy + D[8] * gxz;
-    for (int j = 0; j < 4; ++j) {
+    for (int j = 0; j < 5; ++j) {
       if (j == 3 && !warp) continue;
       S[j] += integrate(sxx * deps[j], b.moments) + integrate(txy * dgxy[j], b.moments) + integrate(txz * dgxz[j], b.moments);
     }
@@ -78,7 +78,7 @@ std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const Gen
   for (const auto& q : sec.quadrature()) {
     SectionStrain<T> e{eps.evaluate(q.y, q.z), gxy.evaluate(q.y, q.z), gxz.evaluate(q.y, q.z)};
     const SectionStress<T> s = evaluate(sec.law(q.material), e);
-    for (int j = 0; j < 4; ++j) {
+    for (int j = 0; j < 5; ++j) {
       if (j == 3 && !warp) continue;
       S[j] += q.weight * (s.sigma_xx * deps[j].evaluate(q.y, q.z) + s.tau_xy * dgxy[j].evaluate(q.y, q.z) +
                           s.tau_xz * dgxz[j].evaluate(q.y, q.z));
@@ -87,8 +87,9 @@ std::array<T, 4> section_resultants_of_degree(const SectionModel& sec, const Gen
   return S;
 }
 
+// Sigma conjugate to (kappa_y, kappa_z, tau, tau_x, L).
 template <typename T>
-std::array<T, 4> section_resultants(const SectionModel& sec, const GeneralizedStrains<T>& g, const GeometricPitch& p) {
+std::array<T, 5> section_resultants(const SectionModel& sec, const GeneralizedStrains<T>& g, const GeometricPitch& p) {
   if (sec.warping_beta() != 0.0) return section_resultants_of_degree<T, 8>(sec, g, p);
   return section_resultants_of_degree<T, 4>(sec, g, p);
 }

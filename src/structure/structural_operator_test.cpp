@@ -132,8 +132,8 @@ TEST(StructuralOperator, FullyImplicitStructuredJacobianEqualsJet) {
           K2[kElementDofs * kElementDofs];
       const auto dofs = fi.matrices().mesh.element_dofs(static_cast<int>(e));
       for (int i = 0; i < kElementDofs; ++i) {
-        const int rdx = fi.matrices().reduced_of[static_cast<size_t>(dofs[i])];
-        q[i] = rdx >= 0 ? qf[rdx] : 0.0;
+        const int rdx = i < kAxialDof0 ? fi.matrices().reduced_of[static_cast<size_t>(dofs[i])] : -1;
+        q[i] = rdx >= 0 ? qf[rdx] : 0.0;  // inextensional: no axial dofs
       }
       fi.element_operator().loads_and_jacobian(fi.element_geometry()[e], q, F1, K1, JacobianMethod::Automatic);
       fi.element_operator().jet_jacobian(fi.element_geometry()[e], q, F2, K2);
