@@ -47,23 +47,29 @@ void ElementStructuralOperator::jet_jacobian(const ElementGeometry& g, const dou
   }
 }
 
-void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) {
-  using D1 = Dual<double, kLocalVars>;
-  using D2 = Dual<D1, kLocalVars>;
+namespace {
+// W: the width of the duals (9 inextensional, 12 extensible); the other local
+// variables are constants with zero derivatives.
+template <int W>
+void structured_points(const ElementGeometry& g, const double* q, double* F, double* K) {
+  using D1 = Dual<double, W>;
+  using D2 = Dual<D1, W>;
   using J5 = ceres::Jet<double, 5>;
-  constexpr int n = kElementDofs, m = kLocalVars;
-  for (int i = 0; i < n; ++i) F[i] = 0.0;
-  for (int i = 0; i < n * n; ++i) K[i] = 0.0;
+  constexpr int n = kElementDofs, m = W;
   for (const OperatorPoint& p : g.points) {
     LocalKinematics<D2> ed;
     LocalKinematics<double> e{};
-    for (int k = 0; k < m; ++k) {
+    for (int k = 0; k < kLocalVars; ++k) {
       double s = 0.0;
       for (int i = 0; i < n; ++i) s += p.B[k][i] * q[i];
       e[k] = s;
-      D2 d(D1::variable(s, k));
-      d.v[static_cast<size_t>(k)] = D1(1.0);
-      ed[k] = d;
+      if (k < W) {
+        D2 d(D1::variable(s, k));
+        d.v[static_cast<size_t>(k)] = D1(1.0);
+        ed[k] = d;
+      } else {
+        ed[k] = D2(s);
+      }
     }
     const GeneralizedStrains<D2> g2 = exact_generalized_strains(ed, p.pitch, p.extensible);
     const D2* gs[5] = {&g2.kappa_y, &g2.kappa_z, &g2.tau, &g2.tau_x, &g2.stretch};
@@ -115,6 +121,15 @@ void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* 
       }
   }
 }
+}  // namespace
+
+void fully_implicit_structured_jacobian(const ElementGeometry& g, const double* q, double* F, double* K) {
+  for (int i = 0; i < kElementDofs; ++i) F[i] = 0.0;
+  for (int i = 0; i < kElementDofs * kElementDofs; ++i) K[i] = 0.0;
+  const bool extensible = !g.points.empty() && g.points.front().extensible;
+  if (extensible) structured_points<kLocalVars>(g, q, F, K);
+  else structured_points<kBendingVars>(g, q, F, K);
+}
 
 void ElementStructuralOperator::loads_and_jacobian(const ElementGeometry& g, const double* q, double* F, double* K,
                                                    JacobianMethod m, double fd_step) const {
@@ -129,7 +144,10 @@ void ElementStructuralOperator::loads_and_jacobian(const ElementGeometry& g, con
       const double s = fd_step > 0 ? fd_step : default_fd_step();
       loads(g, q, F);
       double qp[kElementDofs], Fp[kElementDofs], Fm[kElementDofs];
-      for (int j = 0; j < kElementDofs; ++j) {
+      const bool extensible = !g.points.empty() && g.points.front().extensible;
+      const int active = extensible ? kElementDofs : kAxialDof0;  // the axial dofs of an inextensional blade are absent
+      for (int i = 0; i < kElementDofs * kElementDofs; ++i) K[i] = 0.0;
+      for (int j = 0; j < active; ++j) {
         for (int i = 0; i < kElementDofs; ++i) qp[i] = q[i];
         const double h = s * (1.0 + std::abs(q[j]));
         qp[j] = q[j] + h;

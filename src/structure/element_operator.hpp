@@ -111,21 +111,30 @@ void explicit_force_jacobian(const OperatorPoint& p, const LocalKinematics<doubl
 // f = Sigma . dg/de; an inextensional blade adds the prescribed tension's work
 // T (v' dv' + w' dw') along the deformed tangent (exact for |r'| = 1), an
 // extensible one takes its axial force from the stretch L in Sigma.
-template <typename T>
-void fully_implicit_forces(const OperatorPoint& p, const LocalKinematics<T>& e, LocalKinematics<T>& f) {
-  using D = Dual<T, kLocalVars>;
+// The dual's width W: the 9 bending/torsion variables, plus u', u'', u''' for an
+// extensible blade (an inextensional one keeps them constant).
+inline constexpr int kBendingVars = kUx;  // 9
+template <typename T, int W>
+void fully_implicit_forces_w(const OperatorPoint& p, const LocalKinematics<T>& e, LocalKinematics<T>& f) {
+  using D = Dual<T, W>;
   LocalKinematics<D> ed;
-  for (int k = 0; k < kLocalVars; ++k) ed[k] = D::variable(e[k], k);
+  for (int k = 0; k < kLocalVars; ++k) ed[k] = k < W ? D::variable(e[k], k) : D(e[k]);
   const GeneralizedStrains<D> gd = exact_generalized_strains(ed, p.pitch, p.extensible);
   const GeneralizedStrains<T> g{gd.kappa_y.a, gd.kappa_z.a, gd.tau.a, gd.tau_x.a, gd.stretch.a};
   const std::array<T, 5> S = section_resultants(*p.section, g, p.pitch);
   for (int k = 0; k < kLocalVars; ++k)
-    f[k] = S[0] * gd.kappa_y.v[k] + S[1] * gd.kappa_z.v[k] + S[2] * gd.tau.v[k] + S[3] * gd.tau_x.v[k] +
-           S[4] * gd.stretch.v[k];
+    f[k] = k < W ? S[0] * gd.kappa_y.v[k] + S[1] * gd.kappa_z.v[k] + S[2] * gd.tau.v[k] + S[3] * gd.tau_x.v[k] +
+                       S[4] * gd.stretch.v[k]
+                 : T(0.0);
   if (!p.extensible) {
     f[kVx] += p.tension * e[kVx];
     f[kWx] += p.tension * e[kWx];
   }
+}
+template <typename T>
+void fully_implicit_forces(const OperatorPoint& p, const LocalKinematics<T>& e, LocalKinematics<T>& f) {
+  if (p.extensible) fully_implicit_forces_w<T, kLocalVars>(p, e, f);
+  else fully_implicit_forces_w<T, kBendingVars>(p, e, f);
 }
 
 // --- element loop shared by the paths ------------------------------------
