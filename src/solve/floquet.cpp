@@ -118,6 +118,37 @@ std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::Matrix
   return out;
 }
 
+std::vector<IdentifiedExponent> identify_modes(const std::vector<CharacteristicExponent>& exponents,
+                                               const std::vector<double>& mode_frequencies, double period) {
+  const int n = static_cast<int>(mode_frequencies.size());
+  std::vector<IdentifiedExponent> out;
+  for (const auto& c : exponents) {
+    if (c.eigenvector.size() != 2 * n)
+      throw std::invalid_argument("identify_modes: eigenvectors must have 2 x (number of modes) components");
+    IdentifiedExponent id;
+    id.exponent = c;
+    // velocities scaled by 1/|eta| so displacement and velocity parts weigh alike
+    const double scale = std::max(std::abs(c.exponent), 1e-12);
+    double sum = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double p = std::norm(c.eigenvector[j]) + std::norm(c.eigenvector[n + j]) / (scale * scale);
+      id.participation.push_back(p);
+      sum += p;
+    }
+    for (auto& p : id.participation) p /= sum > 0 ? sum : 1.0;
+    id.mode = static_cast<int>(std::max_element(id.participation.begin(), id.participation.end()) -
+                               id.participation.begin());
+    const double w = mode_frequencies[static_cast<size_t>(id.mode)];
+    const double im = c.exponent.imag();
+    // the positive or the negative branch of the conjugate pair, whichever is nearer
+    const double a = resolve_frequency(im, w, period), b = resolve_frequency(im, -w, period);
+    id.frequency = std::abs(a - w) <= std::abs(b + w) ? a : b;
+    id.damping = c.exponent.real();
+    out.push_back(std::move(id));
+  }
+  return out;
+}
+
 double resolve_frequency(double imaginary_part, double estimate, double period) {
   const double step = 2.0 * 3.14159265358979323846 / period;
   const double k = std::round((estimate - imaginary_part) / step);

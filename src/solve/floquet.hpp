@@ -9,6 +9,7 @@
 //   modulo 1/rev (T = 2 pi), the integer ambiguity resolved by an estimate.
 // (doc/theory/floquet.md)
 #include <complex>
+#include <stdexcept>
 #include <functional>
 #include <string>
 #include <vector>
@@ -48,6 +49,21 @@ std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::Matrix
 // The frequency Im(eta) + k 2pi/T (integer k) closest to an estimate (e.g. a
 // rotating natural frequency of the mode): removes the integer ambiguity of ln.
 double resolve_frequency(double imaginary_part, double estimate, double period = 6.283185307179586);
+
+// For a state x = (y, ydot) in n modal coordinates (the basis [Phi] of Eq. 46):
+// the mode each exponent belongs to, by its eigenvector's modal participation
+// p_j = (|x_j|^2 + |x_{n+j}|^2 / |eta|^2) / sum, and its frequency resolved
+// against that mode's rotating frequency.
+struct IdentifiedExponent {
+  CharacteristicExponent exponent;
+  int mode = -1;                     // index into the basis
+  std::vector<double> participation; // one per mode, sums to 1
+  double frequency = 0.0;            // per rev, resolved (sign of the branch kept)
+  double damping = 0.0;              // Re eta, per rev
+};
+std::vector<IdentifiedExponent> identify_modes(const std::vector<CharacteristicExponent>& exponents,
+                                               const std::vector<double>& mode_frequencies,
+                                               double period = 6.283185307179586);
 
 class SolverError : public std::runtime_error {
  public:

@@ -94,6 +94,35 @@ TEST(Floquet, RigidFlapInForwardFlight) {
   }
 }
 
+// Hover-like constant modal system y'' + 2 zeta_k w_k y' + w_k^2 y = 0 with the
+// baseline's six rotating frequencies (several above 1/rev, so ln's integer
+// ambiguity matters): every exponent is identified with its own mode and equals
+// -zeta w +- i w sqrt(1 - zeta^2).
+TEST(Floquet, ModeIdentificationResolvesFrequencies) {
+  const std::vector<double> w{0.73, 1.12, 3.17, 3.3615, 4.4720, 7.4571};
+  const std::vector<double> zeta{0.02, 0.05, 0.01, 0.03, 0.02, 0.04};
+  const int n = static_cast<int>(w.size());
+  auto sys = [&](double, Eigen::MatrixXd& A) {
+    A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    for (int k = 0; k < n; ++k) {
+      A(k, n + k) = 1.0;
+      A(n + k, k) = -w[k] * w[k];
+      A(n + k, n + k) = -2 * zeta[k] * w[k];
+    }
+  };
+  const auto ids = identify_modes(characteristic_exponents(transition_matrix(sys, 2 * n).phi), w);
+  ASSERT_EQ(ids.size(), 2u * n);
+  std::vector<int> count(n, 0);
+  for (const auto& id : ids) {
+    const int k = id.mode;
+    ++count[k];
+    EXPECT_GT(id.participation[k], 0.999);
+    EXPECT_NEAR(id.damping, -zeta[k] * w[k], 1e-8) << k;
+    EXPECT_NEAR(std::abs(id.frequency), w[k] * std::sqrt(1 - zeta[k] * zeta[k]), 1e-8) << k;
+  }
+  for (int k = 0; k < n; ++k) EXPECT_EQ(count[k], 2) << "mode " << k << " gets a conjugate pair";
+}
+
 TEST(Floquet, ResolveFrequency) {
   EXPECT_NEAR(resolve_frequency(0.27, 1.3), 1.27, 1e-15);
   EXPECT_NEAR(resolve_frequency(-0.27, -1.2), -1.27, 1e-15);
