@@ -19,16 +19,7 @@ ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const Tens
                                       double x1, double pitch) {
   ElementMatrices E;
   const double l = x1 - x0;
-  std::vector<double> cuts{x0};
-  for (double b : rotor.blade.breakpoints(x0, x1)) cuts.push_back(b);
-  cuts.push_back(x1);
-  const QuadratureRule& q = gauss_legendre(kGaussPoints);
-
-  for (size_t piece = 1; piece < cuts.size(); ++piece) {
-    const double a = cuts[piece - 1], b = cuts[piece];
-    for (size_t g = 0; g < q.points.size(); ++g) {
-      const double x = a + (b - a) * q.points[g];
-      const double wq = (b - a) * q.weights[g];
+  for_each_quadrature_point(rotor.blade, x0, x1, [&](double x, double wq, double, double) {
       const double s = (x - x0) / l;
       const HermiteValues H = hermite_cubic(s, l);
       const QuadraticValues N = lagrange_quadratic(s, l);
@@ -64,22 +55,14 @@ ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const Tens
       outer(E.mass, wq * m, w);
       sym(E.mass, wq * m * sp.eg, p, Vec(c * w - sn * v));
       outer(E.mass, wq * m * sp.km_squared(), p);
-    }
-  }
+  });
   return E;
 }
 
 AxialElementMatrices axial_element_matrices(const model::RotorModel& rotor, double x0, double x1) {
   AxialElementMatrices A;
   const double l = x1 - x0;
-  std::vector<double> cuts{x0};
-  for (double b : rotor.blade.breakpoints(x0, x1)) cuts.push_back(b);
-  cuts.push_back(x1);
-  const QuadratureRule& q = gauss_legendre(kGaussPoints);
-  for (size_t piece = 1; piece < cuts.size(); ++piece) {
-    const double a = cuts[piece - 1], b = cuts[piece];
-    for (size_t g = 0; g < q.points.size(); ++g) {
-      const double x = a + (b - a) * q.points[g], wq = (b - a) * q.weights[g];
+  for_each_quadrature_point(rotor.blade, x0, x1, [&](double x, double wq, double, double) {
       const HermiteValues H = hermite_cubic((x - x0) / l, l);
       const model::SectionProperties sp = rotor.blade.at(x);
       for (int i = 0; i < 4; ++i) {
@@ -90,8 +73,7 @@ AxialElementMatrices axial_element_matrices(const model::RotorModel& rotor, doub
           A.elastic(i, j) += wq * sp.ea * H.dh[i] * H.dh[j];
         }
       }
-    }
-  }
+  });
   return A;
 }
 

@@ -13,6 +13,7 @@
 
 #include "fem/blade_mesh.hpp"
 #include "fem/centrifugal_tension.hpp"
+#include "fem/element_quadrature.hpp"
 #include "model/rotor_model.hpp"
 
 namespace imra::fem {
@@ -30,10 +31,6 @@ struct ElementMatrices {
   ElementMatrix rotational() const { return tension + inertial; }
 };
 
-// Gauss points per piece: integrands are polynomials of degree <= 7 on each
-// piece between property stations (exact with 4 points); trigonometric
-// functions of the twist are not polynomial, so 6 points are used.
-inline constexpr int kGaussPoints = 6;
 
 // `tension(x)`: the tension per Omega^2 (the centrifugal integral of Eq. 53, or
 // the axial prestress of an extensible blade).

@@ -5,7 +5,7 @@
 
 #include "fem/beam_element.hpp"
 #include "fem/centrifugal_tension.hpp"
-#include "fem/gauss_quadrature.hpp"
+#include "fem/element_quadrature.hpp"
 #include "fem/shape_functions.hpp"
 
 namespace imra::structure {
@@ -78,23 +78,16 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
                                 path_name(op_->path()) + " path");
   const fem::BladeMesh& mesh = matrices_.mesh;
   const fem::CentrifugalTension tension(rotor);
-  const fem::QuadratureRule& q = fem::gauss_legendre(fem::kGaussPoints);
   const bool implicit = op_->path() == StructuralPath::FullyImplicit;
 
   for (int e = 0; e < mesh.n_elements(); ++e) {
     const double x0 = mesh.nodes()[e], x1 = mesh.nodes()[e + 1], l = x1 - x0;
-    std::vector<double> cuts{x0};
-    for (double b : rotor.blade.breakpoints(x0, x1)) cuts.push_back(b);
-    cuts.push_back(x1);
     ElementGeometry g;
-    for (size_t piece = 1; piece < cuts.size(); ++piece) {
-      const double a = cuts[piece - 1], b = cuts[piece];
-      // twist slope on this piece (linear between stations)
-      const double twist_x = (rotor.blade.at(b).twist - rotor.blade.at(a).twist) / (b - a);
-      for (size_t k = 0; k < q.points.size(); ++k) {
+    fem::for_each_quadrature_point(rotor.blade, x0, x1, [&](double x, double weight, double a, double b) {
+        // twist slope on this piece (linear between stations)
+        const double twist_x = (rotor.blade.at(b).twist - rotor.blade.at(a).twist) / (b - a);
         OperatorPoint p;
-        const double x = a + (b - a) * q.points[k];
-        p.weight = (b - a) * q.weights[k];
+        p.weight = weight;
         const double s = (x - x0) / l;
         const fem::HermiteValues H = fem::hermite_cubic(s, l);
         const fem::QuadraticValues N = fem::lagrange_quadratic(s, l);
@@ -123,8 +116,7 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
         p.pitch = {th, twist_x, 0.0};
         if (implicit) p.section = section_for(sp, options.section, rotor.extensible);
         g.points.push_back(p);
-      }
-    }
+    });
     elements_.push_back(std::move(g));
     std::array<int, kElementDofs> idx{};
     idx.fill(-1);
