@@ -15,18 +15,24 @@ static_assert(kAxialDof0 == fem::kElementDofs && kElementDofs == fem::kElementDo
 
 StructuralPath to_structure(model::StructuralPathChoice p) {
   switch (p) {
-    case model::StructuralPathChoice::Explicit: return StructuralPath::Explicit;
-    case model::StructuralPathChoice::SemiImplicit: return StructuralPath::SemiImplicit;
-    case model::StructuralPathChoice::FullyImplicit: return StructuralPath::FullyImplicit;
+    case model::StructuralPathChoice::Explicit:
+      return StructuralPath::Explicit;
+    case model::StructuralPathChoice::SemiImplicit:
+      return StructuralPath::SemiImplicit;
+    case model::StructuralPathChoice::FullyImplicit:
+      return StructuralPath::FullyImplicit;
   }
   return StructuralPath::FullyImplicit;
 }
 
 JacobianMethod to_structure(model::JacobianChoice j) {
   switch (j) {
-    case model::JacobianChoice::Automatic: return JacobianMethod::Automatic;
-    case model::JacobianChoice::FiniteDifference: return JacobianMethod::FiniteDifference;
-    case model::JacobianChoice::Analytic: return JacobianMethod::Analytic;
+    case model::JacobianChoice::Automatic:
+      return JacobianMethod::Automatic;
+    case model::JacobianChoice::FiniteDifference:
+      return JacobianMethod::FiniteDifference;
+    case model::JacobianChoice::Analytic:
+      return JacobianMethod::Analytic;
   }
   return JacobianMethod::Automatic;
 }
@@ -48,7 +54,8 @@ const SectionModel* BladeStructuralOperator::section_for(const model::SectionPro
       break;
     case model::SectionChoice::Shape::Box: {
       if (extensible)
-        throw std::invalid_argument("a BOX section cannot also be calibrated to EA: with TENSION AXIAL use RECT or ELLIPSE");
+        throw std::invalid_argument(
+            "a BOX section cannot also be calibrated to EA: with TENSION AXIAL use RECT or ELLIPSE");
       BoxSpec b;
       b.width = width;
       b.t1 = c.t1_ratio * p.chord;
@@ -84,38 +91,38 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
     const double x0 = mesh.nodes()[e], x1 = mesh.nodes()[e + 1], l = x1 - x0;
     ElementGeometry g;
     fem::for_each_quadrature_point(rotor.blade, x0, x1, [&](double x, double weight, double a, double b) {
-        // twist slope on this piece (linear between stations)
-        const double twist_x = (rotor.blade.at(b).twist - rotor.blade.at(a).twist) / (b - a);
-        OperatorPoint p;
-        p.weight = weight;
-        const double s = (x - x0) / l;
-        const fem::HermiteValues H = fem::hermite_cubic(s, l);
-        const fem::QuadraticValues N = fem::lagrange_quadratic(s, l);
-        const double d3h[4] = {12.0 / (l * l * l), 6.0 / (l * l), -12.0 / (l * l * l), 6.0 / (l * l)};
-        const double d2n[3] = {4.0 / (l * l), -8.0 / (l * l), 4.0 / (l * l)};
-        for (int i = 0; i < 4; ++i) {
-          p.B[kVx][i] = H.dh[i], p.B[kVxx][i] = H.d2h[i], p.B[kVxxx][i] = d3h[i];
-          p.B[kWx][4 + i] = H.dh[i], p.B[kWxx][4 + i] = H.d2h[i], p.B[kWxxx][4 + i] = d3h[i];
-        }
-        for (int i = 0; i < 3; ++i) p.B[kPhi][8 + i] = N.n[i], p.B[kPhix][8 + i] = N.dn[i], p.B[kPhixx][8 + i] = d2n[i];
-        if (rotor.extensible)
-          for (int i = 0; i < 4; ++i)
-            p.B[kUx][kAxialDof0 + i] = H.dh[i], p.B[kUxx][kAxialDof0 + i] = H.d2h[i], p.B[kUxxx][kAxialDof0 + i] = d3h[i];
-        const model::SectionProperties sp = rotor.blade.at(x);
-        const double th = pitch + sp.twist, c = std::cos(th), sn = std::sin(th);
-        p.kvv = sp.ei_lag * c * c + sp.ei_flap * sn * sn;
-        p.kww = sp.ei_flap * c * c + sp.ei_lag * sn * sn;
-        p.kvw = (sp.ei_lag - sp.ei_flap) * sn * c;
-        p.dkvv = (sp.ei_flap - sp.ei_lag) * std::sin(2 * th);
-        p.dkww = (sp.ei_lag - sp.ei_flap) * std::sin(2 * th);
-        p.dkvw = (sp.ei_lag - sp.ei_flap) * std::cos(2 * th);
-        p.gj = sp.gj;
-        p.extensible = rotor.extensible;
-        p.ea = sp.ea;
-        p.tension = rotor.extensible ? 0.0 : speed_ratio * speed_ratio * tension(x);
-        p.pitch = {th, twist_x, 0.0};
-        if (implicit) p.section = section_for(sp, options.section, rotor.extensible);
-        g.points.push_back(p);
+      // twist slope on this piece (linear between stations)
+      const double twist_x = (rotor.blade.at(b).twist - rotor.blade.at(a).twist) / (b - a);
+      OperatorPoint p;
+      p.weight = weight;
+      const double s = (x - x0) / l;
+      const fem::HermiteValues H = fem::hermite_cubic(s, l);
+      const fem::QuadraticValues N = fem::lagrange_quadratic(s, l);
+      const double d3h[4] = {12.0 / (l * l * l), 6.0 / (l * l), -12.0 / (l * l * l), 6.0 / (l * l)};
+      const double d2n[3] = {4.0 / (l * l), -8.0 / (l * l), 4.0 / (l * l)};
+      for (int i = 0; i < 4; ++i) {
+        p.B[kVx][i] = H.dh[i], p.B[kVxx][i] = H.d2h[i], p.B[kVxxx][i] = d3h[i];
+        p.B[kWx][4 + i] = H.dh[i], p.B[kWxx][4 + i] = H.d2h[i], p.B[kWxxx][4 + i] = d3h[i];
+      }
+      for (int i = 0; i < 3; ++i) p.B[kPhi][8 + i] = N.n[i], p.B[kPhix][8 + i] = N.dn[i], p.B[kPhixx][8 + i] = d2n[i];
+      if (rotor.extensible)
+        for (int i = 0; i < 4; ++i)
+          p.B[kUx][kAxialDof0 + i] = H.dh[i], p.B[kUxx][kAxialDof0 + i] = H.d2h[i], p.B[kUxxx][kAxialDof0 + i] = d3h[i];
+      const model::SectionProperties sp = rotor.blade.at(x);
+      const double th = pitch + sp.twist, c = std::cos(th), sn = std::sin(th);
+      p.kvv = sp.ei_lag * c * c + sp.ei_flap * sn * sn;
+      p.kww = sp.ei_flap * c * c + sp.ei_lag * sn * sn;
+      p.kvw = (sp.ei_lag - sp.ei_flap) * sn * c;
+      p.dkvv = (sp.ei_flap - sp.ei_lag) * std::sin(2 * th);
+      p.dkww = (sp.ei_lag - sp.ei_flap) * std::sin(2 * th);
+      p.dkvw = (sp.ei_lag - sp.ei_flap) * std::cos(2 * th);
+      p.gj = sp.gj;
+      p.extensible = rotor.extensible;
+      p.ea = sp.ea;
+      p.tension = rotor.extensible ? 0.0 : speed_ratio * speed_ratio * tension(x);
+      p.pitch = {th, twist_x, 0.0};
+      if (implicit) p.section = section_for(sp, options.section, rotor.extensible);
+      g.points.push_back(p);
     });
     elements_.push_back(std::move(g));
     std::array<int, kElementDofs> idx{};
