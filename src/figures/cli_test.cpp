@@ -8,21 +8,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kDeck =
-    "UNITS   NONDIM\n"
-    "TITLE   cli plot test\n"
-    "ROTOR   4       1.0     1.0     0.0     0.0\n"
-    "BLSTA   0.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
-    "+       0.0     0.0     0.055   0.0\n"
-    "BLSTA   1.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
-    "+       0.0     0.0     0.055   0.0\n"
-    "AERO    6.2831850.01    0.0     5.5\n"
-    "MESH    6\n"
-    "MODES   1       2       1       0.0     6\n"
-    "FANPLOT 0.0     1.2     6\n"
-    "PLOT    FAN\n"
-    "PLOT, MODES, shapes.png, 700, 800\n"
-    "ENDDATA\n";
+const std::string kDeck = test::small_deck("cli plot test",
+                                            "FANPLOT 0.0     1.2     6\n"
+                                            "PLOT    FAN\n"
+                                            "PLOT, MODES, shapes.png, 700, 800\n");
 
 bool folder_empty_or_absent(const fs::path& p) { return !fs::exists(p) || fs::is_empty(p); }
 

@@ -12,21 +12,9 @@
 namespace imra::figures {
 namespace {
 
-// A small NONDIM deck (uniform rotating cantilever) with the given extra cards.
-std::string deck_text(const std::string& extra) {
-  return "UNITS   NONDIM\n"
-         "TITLE   plot card test\n"
-         "ROTOR   4       1.0     1.0     0.0     0.0\n"
-         "BLSTA   0.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
-         "+       0.0     0.0     0.055   0.0\n"
-         "BLSTA   1.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
-         "+       0.0     0.0     0.055   0.0\n"
-         "AERO    6.2831850.01    0.0     5.5\n"
-         "MESH    6\n"
-         "MODES   1       2       1       0.0     6\n" +
-         extra + "ENDDATA\n";
-}
-constexpr int kFirstExtraLine = 11;
+// The small NONDIM test deck with the given extra cards.
+std::string deck_text(const std::string& extra) { return test::small_deck("plot card test", extra); }
+using test::kFirstExtraLine;
 
 TEST(PlotCards, RequestsFromTheDeck) {
   test::TempDir t;
@@ -60,9 +48,7 @@ TEST(PlotCards, ErrorsWithFileLineColumn) {
   std::ostringstream err;
   EXPECT_FALSE(report::load_case(path, err));
   const std::string e = err.str();
-  const auto at = [&](int line, int col) {
-    return path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
-  };
+  const auto at = [&](int line, int col) { return test::error_at(path, line, col); };
   const int l = kFirstExtraLine;
   EXPECT_NE(e.find(at(l, 9) + "PLOT field 2 (KIND): 'TIPRESP' is not one of FAN, MODES"), std::string::npos) << e;
   EXPECT_NE(e.find(at(l + 1, 33) + "PLOT field 5 (HEIGHT) = 100 violates 200 <= HEIGHT <= 4000"), std::string::npos)
@@ -83,9 +69,7 @@ TEST(PlotCards, CrossCardErrors) {
   std::ostringstream err;
   EXPECT_FALSE(report::load_case(path, err));
   const std::string e = err.str();
-  const auto at = [&](int line, int col) {
-    return path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
-  };
+  const auto at = [&](int line, int col) { return test::error_at(path, line, col); };
   const int l = kFirstExtraLine;
   EXPECT_NE(e.find(at(l, 9) + "PLOT field 2 (KIND) = FAN needs fan-plot data: add a FANPLOT card"), std::string::npos)
       << e;

@@ -180,4 +180,26 @@ inline RunResult run_imra(const std::string& args, const std::string& env = {}) 
 
 inline std::string quoted(const std::string& s) { return "'" + s + "'"; }
 
+// A small NONDIM deck (uniform rotating cantilever): its first ten lines, then
+// `extra` (starting at line kFirstExtraLine), then ENDDATA.
+inline constexpr int kFirstExtraLine = 11;
+inline std::string small_deck(const std::string& title, const std::string& extra) {
+  return "UNITS   NONDIM\n"
+         "TITLE   " + title + "\n"
+         "ROTOR   4       1.0     1.0     0.0     0.0\n"
+         "BLSTA   0.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
+         "+       0.0     0.0     0.055   0.0\n"
+         "BLSTA   1.0     1.0     1.0     9.0     100.0           0.0     0.025\n"
+         "+       0.0     0.0     0.055   0.0\n"
+         "AERO    6.2831850.01    0.0     5.5\n"
+         "MESH    6\n"
+         "MODES   1       2       1       0.0     6\n" +
+         extra + "ENDDATA\n";
+}
+
+// "path:line:col: error: ", the start of a diagnostic.
+inline std::string error_at(const std::string& path, int line, int col) {
+  return path + ":" + std::to_string(line) + ":" + std::to_string(col) + ": error: ";
+}
+
 }  // namespace imra::figures::test
