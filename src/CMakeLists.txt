@@ -29,6 +29,7 @@ add_library(imra_core
   solve/frequency_tuning.cpp
   solve/static_solution.cpp
   solve/floquet.cpp
+  aero/inflow.cpp
   structure/blade_structural_operator.cpp
   report/atomic_file.cpp
   report/listing.cpp
@@ -65,6 +66,7 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/solve/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/aero/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp)
 add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
 target_link_libraries(imra_unit_tests PRIVATE imra_core GTest::gtest_main)

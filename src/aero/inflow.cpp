@@ -1,0 +1,51 @@
+#include "aero/inflow.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace imra::aero {
+
+UniformInflow glauert_inflow(double ct, double mu, double alpha) {
+  if (!(ct > 0)) throw std::invalid_argument("glauert_inflow: C_T must be > 0");
+  if (!(mu >= 0)) throw std::invalid_argument("glauert_inflow: mu must be >= 0");
+  UniformInflow out;
+  const double mt = mu * std::tan(alpha);
+  // start from the hover value at low speed, the high-speed value C_T / (2 mu) above
+  const double hover = std::sqrt(ct / 2.0);
+  double lambda = mt + (mu < hover ? hover : ct / (2.0 * mu));
+  for (int it = 0; it < 50; ++it) {
+    const double s = std::sqrt(mu * mu + lambda * lambda);
+    const double f = lambda - mt - ct / (2.0 * s);
+    out.residual_history.push_back(std::abs(f));
+    out.iterations = it;
+    if (std::abs(f) < 1e-15 * std::max(1.0, std::abs(lambda))) {
+      out.converged = true;
+      break;
+    }
+    const double df = 1.0 + ct * lambda / (2.0 * s * s * s);
+    lambda -= f / df;
+  }
+  out.lambda = lambda;
+  out.lambda_i = lambda - mt;
+  return out;
+}
+
+DreesCoefficients drees_coefficients(double mu, double lambda) {
+  DreesCoefficients k;
+  k.wake_skew = std::atan2(mu, lambda);
+  const double chi = k.wake_skew;
+  if (std::abs(chi) < 1e-8) {
+    k.kx = 0.0;  // limit chi -> 0 (hover): (1 - cos chi) / sin chi -> 0, mu^2 / sin chi -> 0
+  } else {
+    k.kx = 4.0 / 3.0 * (1.0 - std::cos(chi) - 1.8 * mu * mu) / std::sin(chi);
+  }
+  k.ky = -2.0 * mu;
+  return k;
+}
+
+double drees_inflow(const DreesCoefficients& k, double l0, double r, double psi) {
+  return l0 * (1.0 + k.kx * r * std::cos(psi) + k.ky * r * std::sin(psi));
+}
+
+}  // namespace imra::aero
