@@ -11,8 +11,11 @@
 
 namespace imra::report {
 
-std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::string& path, std::ostream& err) {
-  deck::Diagnostics diag;
+namespace {
+// Read, check and build; every diagnostic (warnings too) lands in `diag` and is
+// printed to `err`. nullopt when the deck has errors.
+std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_into(const std::string& path, std::ostream& err,
+                                                                     deck::Diagnostics& diag) {
   deck::DeckText text = deck::read_deck_text(path, diag);
   if (text.files_read.empty()) {
     diag.print(err);
@@ -28,11 +31,16 @@ std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::s
   if (diag.warning_count()) diag.print(err);
   return std::make_pair(std::move(d), std::move(*ac));
 }
+}  // namespace
+
+std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::string& path, std::ostream& err) {
+  deck::Diagnostics diag;
+  return load_into(path, err, diag);
+}
 
 CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
   CaseResults r;
   r.deck = std::move(d);
-  r.untuned = ac.rotor;
   if (!ac.tune.empty()) {
     r.tuning = solve::tune_frequencies(ac.rotor, ac.tune, ac.n_elements, ac.modes.pitch);
     if (!r.tuning->converged) {
@@ -83,28 +91,19 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
              std::ostream& err, const AfterWrite& after_write) {
   deck::Diagnostics diag;
-  deck::DeckText text = deck::read_deck_text(deck_path, diag);
-  if (text.files_read.empty()) {
-    diag.print(err);
+  auto loaded = load_into(deck_path, err, diag);
+  if (!loaded) {
+    if (diag.has_errors()) err << "imra: " << deck_path << ": deck has errors; nothing was solved or written\n";
     return kExitInputError;
   }
-  deck::Deck d = deck::check_deck(text, diag);
-  std::optional<model::AnalysisCase> ac;
-  if (!diag.has_errors()) ac = deck::build_analysis_case(d, diag);
-  if (diag.has_errors() || !ac) {
-    diag.print(err);
-    err << "imra: " << deck_path << ": deck has errors; nothing was solved or written\n";
-    return kExitInputError;
-  }
-  if (diag.warning_count()) diag.print(err);
   if (check_only) {
-    out << deck_path << ": deck is valid (" << d.cards.size() << " cards, units "
-        << deck::unit_system_name(d.units) << ")\n";
+    out << deck_path << ": deck is valid (" << loaded->first.cards.size() << " cards, units "
+        << deck::unit_system_name(loaded->first.units) << ")\n";
     return kExitOk;
   }
   CaseResults r;
   try {
-    r = solve_case(std::move(d), std::move(*ac));
+    r = solve_case(std::move(loaded->first), std::move(loaded->second));
   } catch (const SolverFailure& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;

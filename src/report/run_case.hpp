@@ -32,7 +32,6 @@ struct CaseResults {
   deck::Deck deck;
   model::AnalysisCase analysis;
   std::optional<solve::TuningResult> tuning;
-  model::RotorModel untuned;  // the model as read, before TUNE
   fem::ModalSolution modes;
   std::vector<int> basis;
   std::optional<fem::FanPlotData> fan;

@@ -11,7 +11,7 @@ namespace imra::solve {
 struct TuningIteration {
   int iteration = 0;
   double cost = 0.0;         // 1/2 sum of squared frequency errors
-  double max_error = 0.0;    // per rev
+  double error_norm = 0.0;   // sqrt(2 cost): the 2-norm of the frequency errors, per rev
 };
 
 struct TuningResult {
