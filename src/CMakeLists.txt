@@ -8,6 +8,7 @@ add_library(imra_core
   deck/card_registry.cpp
   deck/card_docs.cpp
   deck/deck_reader.cpp
+  deck/regular_file.cpp
   deck/content_hash.cpp
   deck/deck_checker.cpp
   deck/model_builder.cpp
@@ -45,6 +46,7 @@ add_library(imra_core
   aero/airfoil_table.cpp
   structure/blade_structural_operator.cpp
   report/atomic_file.cpp
+  report/output_set.cpp
   report/listing.cpp
   report/results_json.cpp
   report/run_case.cpp
@@ -86,3 +88,9 @@ add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
 target_link_libraries(imra_unit_tests PRIVATE imra_core GTest::gtest_main)
 target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(imra_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The deck fuzzer (clang + libFuzzer), in its own build folder: make fuzz.
+option(IMRA_FUZZ "Build the deck fuzzer (src/fuzz, clang only)" OFF)
+if(IMRA_FUZZ)
+  add_subdirectory(fuzz)
+endif()

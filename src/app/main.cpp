@@ -1,5 +1,6 @@
 // imra: the command-line driver.
-//   imra run DECK [-o OUTDIR]   solve a deck and write OUTDIR/<case>.out and <case>.json
+//   imra run DECK [-o OUTDIR] [-q]   solve a deck and write OUTDIR/<case>.out and <case>.json
+//                                    (progress on stderr, a line per stage; -q: none)
 //   imra check DECK             parse and validate only
 //   imra plot SPEC... [-o OUTDIR] [--results-dir DIR]   render figure specifications (no solving)
 //   imra cards [--markdown|--template]   the card reference from the registry
@@ -24,7 +25,7 @@
 namespace {
 
 int usage(std::ostream& os, int code) {
-  os << "usage: imra run DECK [-o OUTDIR]\n"
+  os << "usage: imra run DECK [-o OUTDIR] [-q]\n"
         "       imra check DECK\n"
         "       imra plot SPEC... [-o OUTDIR] [--results-dir DIR]\n"
         "       imra cards [--markdown | --template]\n"
@@ -74,13 +75,15 @@ int main(int argc, char** argv) {
     }
     if (a[0] == "run") {
       std::string deck, out = ".";
+      bool quiet = false;
       for (size_t i = 1; i < a.size(); ++i) {
         if (a[i] == "-o" && i + 1 < a.size()) out = a[++i];
+        else if (a[i] == "-q" || a[i] == "--quiet") quiet = true;
         else if (deck.empty() && !a[i].empty() && a[i][0] != '-') deck = a[i];
         else return usage(std::cerr, report::kExitUsage);
       }
       if (deck.empty()) return usage(std::cerr, report::kExitUsage);
-      return report::run_deck(deck, out, false, std::cout, std::cerr, render_figures);
+      return report::run_deck(deck, out, false, std::cout, std::cerr, render_figures, quiet ? nullptr : &std::cerr);
     }
     if (a[0] == "plot") {
       std::vector<std::string> specs;

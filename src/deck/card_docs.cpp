@@ -9,6 +9,12 @@ namespace imra::deck {
 
 namespace {
 
+// " The range: <why>." after a field's help, when the registry says why.
+std::string range_note(const FieldSpec& f) {
+  if (f.range_note.empty()) return {};
+  return " " + f.range.describe(f.name) + ": " + f.range_note + ".";
+}
+
 std::string type_name(const FieldSpec& f) {
   switch (f.type) {
     case FieldType::Integer: return "integer";
@@ -94,7 +100,7 @@ std::string cards_text() {
         const size_t i = static_cast<size_t>(&f - c.fields.data());
         std::string r = f.range.describe(f.name);
         o << "  " << position(i) << "\t" << f.name << "\t" << type_name(f) << "\t" << units_of(f) << "\t"
-          << default_of(f) << (r.empty() ? "" : "\t" + r) << "\n      " << f.help << "\n";
+          << default_of(f) << (r.empty() ? "" : "\t" + r) << "\n      " << f.help << range_note(f) << "\n";
       }
     }
   }
@@ -144,7 +150,7 @@ std::string cards_markdown() {
         std::string r = f.range.describe(f.name);
         o << "| " << (c.kind == CardKind::Data ? position(i) : "-") << " | " << f.name << " | " << type_name(f)
           << " | " << units_of(f) << " | " << default_of(f) << " | " << (r.empty() ? "-" : r) << " | " << f.help
-          << " |\n";
+          << range_note(f) << " |\n";
       }
     }
     o << "\n";

@@ -73,7 +73,9 @@ LineImage split_card_image(const std::shared_ptr<const std::string>& file, int l
     }
     std::replace(s.begin(), s.end(), '\t', ' ');
   }
-  if (static_cast<int>(s.size()) > kColumns) {
+  // The 80-column card image binds fixed-format lines only; a free-field line may run to
+  // the reader's line limit (deck_reader.hpp, kMaxLineLength).
+  if (!free && static_cast<int>(s.size()) > kColumns) {
     size_t past = s.find_first_not_of(' ', kColumns);
     if (past != std::string::npos) {
       diag.error(at(file, line_no, text, static_cast<int>(past) + 1),

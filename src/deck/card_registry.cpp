@@ -75,7 +75,12 @@ std::vector<CardSpec> declare() {
                CardKind::Data, false, 1,
                {integer("NBLADE", "Number of blades.").req().ge(1).le(12),
                 real("RADIUS", D::Length, "Rotor radius R (NONDIM: 1.0).").req().gt(0),
-                real("OMEGA", D::AngularVelocity, "Nominal rotor speed (NONDIM: 1.0).").req().gt(0),
+                real("OMEGA", D::AngularVelocity, "Nominal rotor speed (NONDIM: 1.0).")
+                    .req()
+                    .gt(0)
+                    .why("every result is nondimensional with the rotor speed (frequencies per rev, times in "
+                         "radians of azimuth), so OMEGA = 0 has no scale; the non-rotating blade is point OMIN = 0 "
+                         "of a FANPLOT card"),
                 real("PRECONE", D::Angle, "Precone angle (carried for the forward-flight operators; the "
                                           "vacuum modes are computed without it).")
                     .def("0.0").ge(-15).le(15),
@@ -129,7 +134,10 @@ std::vector<CardSpec> declare() {
                 real("XA", D::Length, "Aerodynamic-centre offset from the elastic axis, + toward the leading "
                                       "edge.")
                     .def("0.0"),
-                real("CHORD", D::Length, "Chord.").req().gt(0),
+                real("CHORD", D::Length, "Chord (blank or 0 for a blade in vacuum: modes and statics; TRIM needs "
+                                         "CHORD > 0).")
+                    .def("0.0")
+                    .ge(0),
                 real("TWIST", D::Angle, "Built-in twist (nose up positive).").def("0.0").ge(-45).le(45)}});
 
   r.push_back({"CONM", "Concentrated mass on the elastic axis (a tip mass, say).",
@@ -183,7 +191,8 @@ std::vector<CardSpec> declare() {
 
   r.push_back({"FANPLOT", "Fan (Campbell) diagram data: frequencies against rotor speed.",
                "Rotating frequencies for rotor speeds from OMIN to OMAX times the nominal speed, in NSTEP "
-               "equal steps; frequencies are given per nominal rev. OMIN = 0 gives the non-rotating blade.",
+               "equal steps; frequencies are given per nominal rev. OMIN = 0 gives the non-rotating blade. Curves "
+               "are computed and drawn only for the lowest NPRINT modes of the MODES card (default 10).",
                CardKind::Data, false, 0,
                {real("OMIN", D::None, "Lowest rotor speed / nominal.").def("0.0").ge(0),
                 real("OMAX", D::None, "Highest rotor speed / nominal.").def("1.2").gt(0).le(20),

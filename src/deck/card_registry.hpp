@@ -31,6 +31,7 @@ struct FieldSpec {
   Range range;
   std::vector<std::string> choices;         // for FieldType::Choice
   std::string help;
+  std::string range_note;                   // why the range is what it is (a note on a violation)
 
   // Fluent declaration helpers.
   FieldSpec& req() { required = true; return *this; }
@@ -39,6 +40,7 @@ struct FieldSpec {
   FieldSpec& ge(double v) { range.lo = v; range.lo_open = false; return *this; }
   FieldSpec& lt(double v) { range.hi = v; range.hi_open = true; return *this; }
   FieldSpec& le(double v) { range.hi = v; range.hi_open = false; return *this; }
+  FieldSpec& why(std::string note) { range_note = std::move(note); return *this; }
 };
 
 enum class CardKind {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -90,9 +91,12 @@ bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& ra
   }
   if (!f.range.empty() && !f.range.contains(v.number)) {
     std::string unit = unit_label(units, f.dim);
-    return fail(" = " + raw + (unit == "-" ? "" : " " + unit) + " violates " + f.range.describe(f.name));
+    return fail(" = " + raw + (unit == "-" ? "" : " " + unit) + " violates " + f.range.describe(f.name),
+                f.range_note);
   }
   v.number *= to_si_factor(units, f.dim);
+  if (!std::isfinite(v.number))
+    return fail(" = " + raw + " " + unit_label(units, f.dim) + " overflows when converted to SI units");
   return true;
 }
 

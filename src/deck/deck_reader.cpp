@@ -8,6 +8,7 @@
 
 #include "deck/card_registry.hpp"
 #include "deck/content_hash.hpp"
+#include "deck/regular_file.hpp"
 
 namespace imra::deck {
 
@@ -39,6 +40,7 @@ struct Reader {
   DeckText out;
   Sha256 hash;
   std::vector<std::string> stack;  // canonical paths being read (INCLUDE cycle detection)
+  std::shared_ptr<const std::string> folder;  // of the file being read (SourceLocation::folder)
   CardRecord* open = nullptr;      // card that continuation lines extend
   std::string open_marker;         // its field-10 marker
   int open_lines = 0;              // physical lines in the open card so far
@@ -51,31 +53,40 @@ struct Reader {
   }
 
   void read_file(const std::string& shown_name, const fs::path& path, int depth, const SourceLocation* from) {
+    auto refuse = [&](const std::string& why) {
+      if (from)
+        diag.error(*from, "cannot read INCLUDE file '" + shown_name + "' (" +
+                              fs::absolute(path).lexically_normal().string() + "): " + why,
+                   static_cast<int>(shown_name.size()) + 2);
+      else
+        diag.error(shown_name, "cannot read deck file '" + shown_name + "': " + why);
+    };
+    // Only regular files, at most kMaxDeckFileBytes each (doc/user-guide.md, "Deck limits").
+    const FileBytes f = read_regular_file(path.string(), kMaxDeckFileBytes);
+    if (!f.ok) return refuse(f.why + (f.why.rfind("larger", 0) == 0 ? " for one deck file" : ""));
+    const std::string& bytes = f.bytes;
+    read_bytes(shown_name, path, bytes, depth, from);
+  }
+
+  void read_bytes(const std::string& shown_name, const fs::path& path, const std::string& bytes, int depth,
+                  const SourceLocation* from) {
+    const std::shared_ptr<const std::string> parent_folder = folder;
     std::error_code ec;
     fs::path canon = fs::weakly_canonical(path, ec);
     std::string key = ec ? path.string() : canon.string();
     if (std::find(stack.begin(), stack.end(), key) != stack.end()) {
-      diag.error(*from, "INCLUDE cycle: '" + shown_name + "' is already being read", from->text ? 1 : 1);
+      diag.error(*from, "INCLUDE cycle: '" + shown_name + "' is already being read", 1);
       return;
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path, ec)) {
-      std::string why = !fs::exists(path, ec) ? "no such file" : fs::is_directory(path, ec) ? "is a directory"
-                                                                                           : "permission denied";
-      if (from)
-        diag.error(*from, "cannot read INCLUDE file '" + shown_name + "' (" + fs::absolute(path).lexically_normal().string() + "): " + why,
-                   static_cast<int>(shown_name.size()) + 2);
-      else
-        diag.error(shown_name, "cannot read deck file '" + shown_name + "': " + why);
+    if (depth > kMaxIncludeDepth) {
+      diag.error(*from, "INCLUDE nested deeper than " + std::to_string(kMaxIncludeDepth) + " levels", 1);
       return;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string bytes = ss.str();
     hash.update(bytes);
     out.files_read.push_back(path.string());
     stack.push_back(key);
     auto file = std::make_shared<const std::string>(shown_name);
+    folder = std::make_shared<const std::string>(fs::absolute(path).parent_path().lexically_normal().string());
 
     bool crlf_warned = false;
     int line_no = 0;
@@ -95,11 +106,23 @@ struct Reader {
           crlf_warned = true;
         }
       }
+      if (line.size() > kMaxLineLength) {
+        SourceLocation w;
+        w.file = file;
+        w.line = line_no;
+        w.text = std::make_shared<const std::string>(line);
+        w.column = static_cast<int>(kMaxLineLength) + 1;
+        diag.error(w, "line of " + std::to_string(line.size()) + " characters: a deck line may have at most " +
+                          std::to_string(kMaxLineLength) + " (free-field cards continue on further lines)");
+        out.echo.push_back({shown_name, line_no, depth, line.substr(0, kMaxLineLength)});
+        continue;
+      }
       auto text = std::make_shared<const std::string>(line);
       out.echo.push_back({shown_name, line_no, depth, line});
       process_line(file, line_no, text, path, depth);
     }
     stack.pop_back();
+    folder = parent_folder;
   }
 
   void process_line(const std::shared_ptr<const std::string>& file, int line_no,
@@ -110,6 +133,7 @@ struct Reader {
     loc.file = file;
     loc.line = line_no;
     loc.text = text;
+    loc.folder = folder;
 
     if (word == "INCLUDE") {
       close_card();
@@ -153,6 +177,8 @@ struct Reader {
     }
 
     LineImage img = split_card_image(file, line_no, text, diag);
+    img.name_at.folder = folder;
+    for (RawField& f : img.fields) f.where.folder = folder;
     if (img.kind == LineImage::Kind::Blank) return;
     if (img.kind == LineImage::Kind::Card) {
       close_card();
@@ -195,7 +221,9 @@ struct Reader {
   // Appends a line's data fields, numbering them physically; free-field lines with
   // more than eight entries flow into continuation positions ('+' markers dropped).
   void append(CardRecord& rec, const LineImage& img, int line_index) {
-    int k = 0;
+    // k counts the entries of the line; idx the data fields (a '+' marker in the tenth
+    // position is not a data field, so only then do the two differ).
+    int k = 0, idx = 0;
     for (const RawField& f0 : img.fields) {
       RawField f = f0;
       if (img.format == CardFormat::Free && k == 8 && !f.text.empty() && f.text[0] == '+') {
@@ -203,21 +231,19 @@ struct Reader {
         continue;
       }
       const int per = img.format == CardFormat::Large ? 4 : 8;
-      int idx = img.format == CardFormat::Free && k > 8 ? k - 1 : k;
       f.field_no = idx % per + 2;
       f.continuation = line_index + idx / per;
       rec.fields.push_back(f);
       ++k;
+      ++idx;
     }
   }
 };
 
 }  // namespace
 
-DeckText read_deck_text(const std::string& path, Diagnostics& diag) {
-  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
-  r.out.main_file = path;
-  r.read_file(path, fs::path(path), 0, nullptr);
+namespace {
+DeckText finish(Reader& r, const std::string& path, Diagnostics& diag) {
   if (!r.ended && !r.out.files_read.empty()) {
     SourceLocation at;
     at.file = std::make_shared<const std::string>(path);
@@ -231,6 +257,25 @@ DeckText read_deck_text(const std::string& path, Diagnostics& diag) {
   }
   r.out.sha256 = r.hash.hex_digest();
   return r.out;
+}
+}  // namespace
+
+DeckText read_deck_text(const std::string& path, Diagnostics& diag) {
+  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
+  r.out.main_file = path;
+  r.read_file(path, fs::path(path), 0, nullptr);
+  return finish(r, path, diag);
+}
+
+DeckText read_deck_string(const std::string& path, const std::string& bytes, Diagnostics& diag) {
+  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
+  r.out.main_file = path;
+  if (bytes.size() > kMaxDeckFileBytes) {
+    diag.error(path, "cannot read deck file '" + path + "': larger than the limit for one deck file");
+    return finish(r, path, diag);
+  }
+  r.read_bytes(path, fs::path(path), bytes, 0, nullptr);
+  return finish(r, path, diag);
 }
 
 }  // namespace imra::deck

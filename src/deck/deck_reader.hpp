@@ -33,6 +33,16 @@ struct DeckText {
   std::string sha256;           // of the bytes of every file read, in reading order
 };
 
+// Limits on what is read (doc/user-guide.md, "Deck limits"): a larger file or a
+// longer line is a located error; only regular files are read.
+inline constexpr size_t kMaxDeckFileBytes = 16u * 1024u * 1024u;
+inline constexpr size_t kMaxLineLength = 1024;
+inline constexpr int kMaxIncludeDepth = 32;
+
 DeckText read_deck_text(const std::string& path, Diagnostics& diag);
+
+// The same from bytes already in memory, as if read from `path` (INCLUDEs are
+// resolved against its folder). Used by the deck fuzzer.
+DeckText read_deck_string(const std::string& path, const std::string& bytes, Diagnostics& diag);
 
 }  // namespace imra::deck

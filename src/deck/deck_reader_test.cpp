@@ -4,20 +4,24 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
+#include <vector>
 
 #include "deck/content_hash.hpp"
 #include "deck/deck_checker.hpp"
+#include "testing/unique_temp_dir.hpp"
 
 namespace imra::deck {
 
 namespace {
 namespace fs = std::filesystem;
 
+// A unique folder per test (kept until the test program ends).
 fs::path scratch() {
-  fs::path d = fs::temp_directory_path() / ("imra_deck_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::create_directories(d);
-  return d;
+  static std::vector<std::unique_ptr<imra::testing::UniqueTempDir>> dirs;
+  dirs.push_back(std::make_unique<imra::testing::UniqueTempDir>(
+      std::string("imra_deck_test_") + ::testing::UnitTest::GetInstance()->current_test_info()->name()));
+  return dirs.back()->path();
 }
 
 std::string write(const fs::path& p, const std::string& text) {
@@ -77,12 +81,30 @@ TEST(DeckReader, ContinuationFieldsKeepTheirPhysicalPosition) {
   ASSERT_TRUE(diag.has_errors());
   bool found = false;
   for (const auto& e : diag.all())
-    if (e.message.find("BLSTA continuation 1 field 4 (CHORD) = -0.30 m violates CHORD > 0") != std::string::npos) {
+    if (e.message.find("BLSTA continuation 1 field 4 (CHORD) = -0.30 m violates CHORD >= 0") != std::string::npos) {
       found = true;
       EXPECT_EQ(e.where.line, 2);
       EXPECT_EQ(e.where.column, 25);
     }
   EXPECT_TRUE(found);
+}
+
+// A free-field line that flows past its eighth data field, with or without the '+'
+// marker in the tenth position, numbers the overflow as the continuation's fields.
+TEST(DeckReader, FreeFieldOverflowIsNumberedAsTheContinuation) {
+  const fs::path d = scratch();
+  for (const std::string marker : {"", "+, "}) {
+    Diagnostics diag;
+    write(d / "o.deck", "BLSTA, 0.0, 5.77, 5.77+4, 1.71+5, 1.32+4, , 0.0, 0.125, " + marker + "0.0, 0.0, -0.30, 0.0\n" +
+                            "BLSTA   5.0     5.77    5.77+4  1.71+5  1.32+4          0.0     0.125\n"
+                            "+       0.0     0.0     0.275   0.0\n" + kTail);
+    check_deck(read_deck_text((d / "o.deck").string(), diag), diag);
+    bool found = false;
+    for (const auto& e : diag.all())
+      if (e.message.find("BLSTA continuation 1 field 4 (CHORD) = -0.30 m violates CHORD >= 0") != std::string::npos)
+        found = true;
+    EXPECT_TRUE(found) << "marker '" << marker << "'";
+  }
 }
 
 TEST(DeckReader, IncludeIsRelativeToTheIncludingFileAndEchoed) {

@@ -2,10 +2,18 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "aero/airfoil_table.hpp"
+#include "deck/content_hash.hpp"
+#include "deck/deck_reader.hpp"
+#include "deck/regular_file.hpp"
 
 namespace imra::deck {
+
+namespace {
+constexpr int kMaxSweepPoints = 200;  // doc/deck-reference.md, SWEEP
+}  // namespace
 
 void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model::AnalysisCase& ac, Diagnostics& diag) {
   model::ForwardFlightCase& ff = ac.forward;
@@ -85,14 +93,20 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     ff.aero.tip_mach = a->real("MTIP");
     ff.aero.noncirculatory = a->text("NONCIRC") != "NO";
     if (a->has("FILE")) {
-      const std::filesystem::path base = std::filesystem::path(a->where.file_name()).parent_path();
-      const std::filesystem::path file = base / a->text("FILE");
-      ff.aero.c81_file = file.string();
-      try {
-        (void)aero::AirfoilTable::read_c81(ff.aero.c81_file);
-      } catch (const aero::AirfoilTableError& e) {
-        diag.error((*a)["FILE"].where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(),
-                   (*a)["FILE"].width);
+      // Relative to the file that names it (an INCLUDEd file in a subfolder), never the working folder.
+      const FieldValue& fv = (*a)["FILE"];
+      ff.aero.c81_file = fv.where.resolve(a->text("FILE"));
+      const FileBytes table = read_regular_file(ff.aero.c81_file, kMaxDeckFileBytes);
+      if (!table.ok) {
+        diag.error(fv.where, a->describe("FILE") + ": cannot read the C81 table '" + ff.aero.c81_file + "': " + table.why,
+                   fv.width);
+      } else {
+        ff.aero.c81_sha256 = sha256_hex(table.bytes);
+        try {
+          (void)aero::AirfoilTable::parse_c81(table.bytes, ff.aero.c81_file);
+        } catch (const aero::AirfoilTableError& e) {
+          diag.error(fv.where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(), fv.width);
+        }
       }
       if (ff.aero.tip_mach == 0.0)
         diag.warning((*a)["MTIP"].where, a->describe("MTIP") + " is 0: the table is read at Mach 0 everywhere",
@@ -123,11 +137,16 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
           diag.error((*s)["END"].where, s->describe("END") + " = " + s->text("END") + " violates END >= START",
                      (*s)["END"].width);
         } else {
-          const int n = static_cast<int>(std::floor((b - a) / h + 1e-9)) + 1;
-          if (n > 200)
-            diag.error((*s)["STEP"].where, s->describe("STEP") + " gives " + std::to_string(n) +
-                                               " points (at most 200)", (*s)["STEP"].width);
-          for (int k = 0; k < n && n <= 200; ++k) sw.values.push_back(a + k * h);
+          // The point count in floating point first: a tiny STEP gives a count no integer holds.
+          const double count = std::floor((b - a) / h + 1e-9) + 1.0;
+          if (!(count <= kMaxSweepPoints)) {
+            std::ostringstream o;
+            o << s->describe("STEP") << " = " << s->text("STEP") << " gives " << count
+              << " points from START to END (at most " << kMaxSweepPoints << ")";
+            diag.error((*s)["STEP"].where, o.str(), (*s)["STEP"].width);
+          } else {
+            for (int k = 0; k < static_cast<int>(count); ++k) sw.values.push_back(a + k * h);
+          }
         }
         if (sw.parameter == model::SweepParameter::AdvanceRatio && ok && a < 0)
           diag.error((*s)["START"].where, s->describe("START") + " must be >= 0 for MU", (*s)["START"].width);
@@ -146,6 +165,19 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                "the forward-flight analysis is built for the inextensional blade: STRUCT TENSION must be CENTRIF", 4);
   if (!(ac.rotor.air_density > 0))
     diag.error(trim->where, "the forward-flight analysis needs air: ROTOR RHO or AERO LOCK", 4);
+  if (ac.modes.n_lag + ac.modes.n_flap + ac.modes.n_torsion == 0) {
+    const Card* m = deck.first("MODES");
+    diag.error(m ? m->where : trim->where,
+               "the forward-flight analysis (TRIM) needs at least one mode in its modal basis: MODES NLAG, NFLAP "
+               "and NTORS are all 0",
+               5);
+  }
+  for (const Card* st : deck.all("BLSTA"))
+    if (!(st->real("CHORD") > 0))
+      diag.error((*st)["CHORD"].where,
+                 st->describe("CHORD") + " = " + st->text("CHORD") +
+                     ": the forward-flight analysis (TRIM) needs the chord at every station (CHORD > 0)",
+                 (*st)["CHORD"].width);
 }
 
 }  // namespace imra::deck

@@ -83,7 +83,7 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "Runs the analysis at every value from START to END in steps of STEP (PARAM MU: advance ratio; CT: "
                "the weight or thrust coefficient; PLY: the SECTION card's ply angle, degrees) or on the three "
                "structural paths (PATH; START, END, STEP blank). Each point starts from the last converged one; a "
-               "point that fails is marked and the others still run.",
+               "point that fails is marked and the others still run. At most 200 points.",
                CardKind::Data, false, 0,
                {choice("PARAM", {"MU", "CT", "PLY", "PATH"}, "Swept parameter.").req(),
                 real("START", D::None, "First value.").ge(-90).le(90),

@@ -23,6 +23,39 @@ std::string fmt(double v) {
 }
 
 
+// Physical sense of each station once nondimensional (doc/user-guide.md, "What a
+// blade section may be"): the torsion dof has rotary inertia, and masses and
+// stiffnesses lie within the decades a double-precision eigenproblem resolves.
+void check_sections(const std::vector<const Card*>& cards, const std::vector<model::Station>& st, Diagnostics& diag) {
+  constexpr double kMinStiffness = 1e-8, kMaxStiffness = 1e6, kMaxAxial = 1e12, kMassDecades = 1e6;
+  for (size_t i = 0; i < st.size(); ++i) {
+    const Card& c = *cards[i];
+    const model::SectionProperties& p = st[i].p;
+    if (!(p.km_squared() > p.eg * p.eg))
+      diag.error(c["KM1"].where,
+                 c.describe("KM1") + " = " + c.text("KM1") + " and " + c.describe("KM2") + " = " + c.text("KM2") +
+                     " violate KM1^2 + KM2^2 > EG^2 (EG = " + c.text("EG") +
+                     "): the section's polar radius of gyration about the elastic axis must exceed the centre-of-"
+                     "mass offset, or the torsion degree of freedom has no (or negative) rotary inertia",
+                 c["KM1"].width, "a blade without torsion inertia data: give KM2 (about 0.25 CHORD for a solid "
+                                 "section) and KM1 (about 0.03 CHORD)");
+    auto in_range = [&](const char* f, double v, double lo, double hi, const char* scale) {
+      if (v >= lo && v <= hi) return;
+      std::ostringstream o;
+      o << c.describe(f) << " = " << c.text(f) << " is " << v << " as " << f << " / (" << scale
+        << "), outside " << lo << " .. " << hi
+        << ": so far from the centrifugal stiffness (1 in these units) the eigenproblem cannot be solved in double "
+           "precision";
+      diag.error(c[f].where, o.str(), c[f].width);
+    };
+    in_range("EIFLAP", p.ei_flap, kMinStiffness, kMaxStiffness, "m0 Omega^2 R^4");
+    in_range("EILAG", p.ei_lag, kMinStiffness, kMaxStiffness, "m0 Omega^2 R^4");
+    in_range("GJ", p.gj, kMinStiffness, kMaxStiffness, "m0 Omega^2 R^4");
+    if (c.has("EA")) in_range("EA", p.ea, kMinStiffness, kMaxAxial, "m0 Omega^2 R^2");
+    in_range("MASS", p.mass, 1.0 / kMassDecades, kMassDecades, "m0");
+  }
+}
+
 }  // namespace
 
 std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& diag) {
@@ -37,6 +70,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   const bool nondim = deck.units == UnitSystem::Nondim;
 
   Nondimensionalizer nd;
+  nd.diag = &diag;
   model::RotorModel& rm = ac.rotor;
   if (nondim) {
     for (const char* f : {"RADIUS", "OMEGA"})
@@ -101,6 +135,12 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
       }
       nd.m0 = s > 0 ? s / (b - a) : 1.0;
     }
+    if (!std::isfinite(nd.m0) || !(nd.m0 > 0))
+      diag.error(rotor->has("MREF") ? (*rotor)["MREF"].where : (*stations.front())["MASS"].where,
+                 "the reference mass per length m0 (" +
+                     std::string(rotor->has("MREF") ? "ROTOR MREF" : "the mean of the BLSTA MASS values") +
+                     ") is not a finite positive number",
+                 rotor->has("MREF") ? (*rotor)["MREF"].width : (*stations.front())["MASS"].width);
     rm.scales.mass_per_length = nd.m0;
   }
   if (diag.error_count() > errors_before) return std::nullopt;
@@ -126,6 +166,8 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
     s.p.twist = c->real("TWIST");
     st.push_back(s);
   }
+  check_sections(stations, st, diag);
+  if (diag.error_count() > errors_before) return std::nullopt;
   rm.blade = model::BladeProperties(std::move(st));
 
   if (const Card* r = deck.first("ROOT")) {
@@ -160,13 +202,17 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
                aero->describe("LOCK") + " and " + rotor->describe("RHO") +
                    " are both given; give one of them (LOCK derives RHO)",
                (*aero)["LOCK"].width);
-  else if (!has_lock && !has_rho)
-    diag.error(rotor->where, "neither " + rotor->describe("RHO") + " nor AERO field 5 (LOCK) is given; one is required",
-               static_cast<int>(rotor->spec->name.size()));
+  else if (has_lock && !(rm.reference_chord() > 0))
+    diag.error((*aero)["LOCK"].where,
+               aero->describe("LOCK") + " derives the air density from the chord at 0.75 R, which is 0: give "
+                                        "BLSTA CHORD",
+               (*aero)["LOCK"].width);
   if (diag.error_count() > errors_before) return std::nullopt;
+  // Neither RHO nor LOCK: a blade in vacuum (modes and statics need no air; the
+  // forward-flight builder asks for it).
   if (has_rho) {
     rm.air_density = nd(*rotor, "RHO");
-  } else {
+  } else if (has_lock) {
     rm.air_density = aero->real("LOCK") * rm.blade_inertia() / (rm.airfoil.lift_slope * rm.reference_chord());
   }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Divides SI values by the reference scales R, Omega, m0
 // (doc/theory/nondimensionalization.md).
+#include <cmath>
 #include <string_view>
 
 #include "deck/deck_checker.hpp"
@@ -28,7 +29,19 @@ struct Nondimensionalizer {
     }
     return 1.0;
   }
-  double operator()(const Card& c, std::string_view f) const { return c.real(f) / scale(c[f].spec->dim); }
+  // Errors go here when set: a value whose nondimensional form is not a finite number
+  // (an overflow of the scales, or a scale that underflows to 0) is located and refused.
+  Diagnostics* diag = nullptr;
+
+  double operator()(const Card& c, std::string_view f) const {
+    const double v = c.real(f) / scale(c[f].spec->dim);
+    if (!std::isfinite(v) && diag && c.has(f))
+      diag->error(c[f].where,
+                  c.describe(f) + " = " + c.text(f) +
+                      " is out of range: divided by its reference scale (R, Omega, m0) it is not a finite number",
+                  c[f].width);
+    return std::isfinite(v) ? v : 0.0;
+  }
 };
 
 }  // namespace imra::deck

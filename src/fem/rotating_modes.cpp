@@ -1,9 +1,15 @@
 #include "fem/rotating_modes.hpp"
 
 #include <cmath>
+#include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 namespace imra::fem {
+
+namespace {
+constexpr Eigen::Index kCheckedModes = 40;  // residuals are checked for the lowest modes
+}  // namespace
 
 ModalSolution rotating_modes(const model::RotorModel& rotor, int n_elements, double pitch, double speed_ratio) {
   return rotating_modes(rotor, assemble_blade(rotor, n_elements, pitch, speed_ratio), speed_ratio);
@@ -15,7 +21,29 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
   const Eigen::MatrixXd K = bm.stiffness(speed_ratio);
   Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, bm.mass);
   if (es.info() != Eigen::Success)
-    throw std::runtime_error("rotating modes: generalised eigenproblem failed (mass matrix not positive definite?)");
+    throw EigenproblemFailure(
+        "rotating modes: the generalised eigenproblem K q = omega^2 M q failed: the mass matrix is not positive "
+        "definite (check KM1, KM2 against EG between the BLSTA stations, and CONM masses)");
+  // Residual check of the modes the analyses use (the lowest ones): a badly conditioned
+  // K (stiffnesses many decades apart) gives modes that do not satisfy their equation.
+  {
+    const Eigen::Index n = std::min<Eigen::Index>(es.eigenvalues().size(), kCheckedModes);
+    const Eigen::MatrixXd Q = es.eigenvectors().leftCols(n);
+    const Eigen::MatrixXd KQ = K * Q, MQ = bm.mass * Q;
+    std::ostringstream worst;
+    bool bad = false;
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const double lambda = es.eigenvalues()[k];
+      const double r = (KQ.col(k) - lambda * MQ.col(k)).norm() / (KQ.col(k).norm() + std::abs(lambda) * MQ.col(k).norm());
+      if (!(r <= kModeResidualTolerance)) bad = true;
+      worst << "\n    mode " << k + 1 << "  omega^2 = " << lambda << "  residual = " << r;
+    }
+    if (bad)
+      throw EigenproblemFailure("rotating modes: the eigenproblem is too badly conditioned to solve (relative residual "
+                                "above " + std::to_string(kModeResidualTolerance) + "; stiffnesses many decades "
+                                "apart?)\n  mode residuals ||K q - omega^2 M q|| / (||K q|| + |omega^2| ||M q||):" +
+                                worst.str());
+  }
 
   std::array<int, kModeKinds> count{0, 0, 0, 0};
   const auto& g = rotor.damping;

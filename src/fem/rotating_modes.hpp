@@ -3,6 +3,7 @@
 // K(r) q = omega^2 M q), sorted, normalised to unit generalised mass, classified,
 // and the modal basis [Phi] of Eq. 46 chosen from them.
 #include <array>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,17 @@
 #include "model/analysis_case.hpp"
 
 namespace imra::fem {
+
+// The eigenproblem could not be solved to working accuracy (a mass matrix that is
+// not positive definite, or residuals too large for the conditioning): a solver
+// failure reported with the residuals, not a bug (doc/theory/rotating-modes-check.md).
+class EigenproblemFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Largest relative residual ||K q - lambda M q|| / (||K q|| + |lambda| ||M q||) accepted.
+inline constexpr double kModeResidualTolerance = 1e-8;
 
 struct Mode {
   std::string label;          // FLAP1, LAG2, TORS1, ...

@@ -97,7 +97,14 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   if (!fc) return std::nullopt;  // reported by check_deck (required card)
   const Kind kind = *parse_kind(fc->text("KIND"));
   const fs::path base = fs::path(spec_path).parent_path();
-  auto resolve = [&](const std::string& name) { return fs::path(name).is_absolute() ? fs::path(name) : base / name; };
+  // A file a card names is relative to the file holding that card (an INCLUDEd file in a
+  // subfolder names its files from there); names in the spec itself keep the spec's spelling.
+  const std::string base_abs = fs::absolute(base).lexically_normal().string();
+  auto resolve = [&](const Card& c, const std::string& name) {
+    if (fs::path(name).is_absolute()) return fs::path(name);
+    if (c.where.folder && fs::path(*c.where.folder) != fs::path(base_abs)) return fs::path(c.where.resolve(name));
+    return base / name;
+  };
 
   // The cards each kind needs, and those it ignores.
   struct Need {
@@ -175,7 +182,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   for (const Card* rc : results_cards) {
     if (!needs_results(kind) || (!overlays_results(kind) && rc != results_cards.front())) break;
     const std::string& name = rc->text("FILE");
-    const fs::path p = opt.results_dir.empty() ? resolve(name) : fs::path(opt.results_dir) / fs::path(name).filename();
+    const fs::path p = opt.results_dir.empty() ? resolve(*rc, name) : fs::path(opt.results_dir) / fs::path(name).filename();
     const std::string rname = shown(p);
     nlohmann::json results;
     std::string bytes;
@@ -202,7 +209,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   ValidationOverlayData vdata;
   std::string case_dir_shown;
   if (const Card* vc = d.first("VALCASE"); vc && kind == Kind::Valid) {
-    const fs::path cdir = resolve(vc->text("CASE")), rdir = resolve(vc->text("REFDIR"));
+    const fs::path cdir = resolve(*vc, vc->text("CASE")), rdir = resolve(*vc, vc->text("REFDIR"));
     case_dir_shown = shown(cdir);
     bool ok = true;
     std::error_code ec;
@@ -232,7 +239,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   ShearLawData sdata;
   std::string table_sha, table_shown;
   if (const Card* sc = d.first("SHEAR"); sc && kind == Kind::Stress) {
-    const fs::path p = resolve(sc->text("FILE"));
+    const fs::path p = resolve(*sc, sc->text("FILE"));
     table_shown = shown(p);
     std::string bytes;
     if (std::string why = unreadable(p); !why.empty() || !read_bytes(p, bytes)) {

@@ -44,7 +44,8 @@ struct StabilitySpec {
 };
 
 struct AeroSpec {
-  std::string c81_file;       // resolved path of a C81 table (empty: the linear airfoil)
+  std::string c81_file;       // absolute path of a C81 table (empty: the linear airfoil)
+  std::string c81_sha256;     // of the table's bytes as the deck was read (listing, results)
   double tip_loss = 1.0;      // B
   double tip_mach = 0.0;      // Omega R / a (tables)
   bool noncirculatory = true;

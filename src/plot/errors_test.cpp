@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <limits>
 
+#include <memory>
+
 #include "plot/figure.hpp"
+#include "testing/unique_temp_dir.hpp"
 
 namespace imra::plot {
 namespace {
@@ -40,16 +43,16 @@ std::string render_error(const Figure& fig) {
 class ErrorsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("imra_plot_err_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    tmp_ = std::make_unique<imra::testing::UniqueTempDir>(
+        "imra_plot_err_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = tmp_->path();
   }
   void TearDown() override {
     set_font_dir("");
     unsetenv("IMRA_FONT_DIR");
-    fs::remove_all(dir_);
+    tmp_.reset();
   }
+  std::unique_ptr<imra::testing::UniqueTempDir> tmp_;
   fs::path dir_;
 };
 

@@ -8,9 +8,11 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
 
 #include "plot/figure.hpp"
 #include "plot/png_writer.hpp"
+#include "testing/unique_temp_dir.hpp"
 
 namespace imra::plot {
 namespace {
@@ -73,12 +75,11 @@ std::string slurp(const std::string& path) {
 class PngTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("imra_plot_png_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    tmp_ = std::make_unique<imra::testing::UniqueTempDir>(
+        "imra_plot_png_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    dir_ = tmp_->path();
   }
-  void TearDown() override { fs::remove_all(dir_); }
+  std::unique_ptr<imra::testing::UniqueTempDir> tmp_;
   fs::path dir_;
 };
 

@@ -105,6 +105,10 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       << " theta1s " << f("%.3f deg", ff.trim.theta1s * kDeg);
   o << "\n";
   o << "  response harmonics in the trim: " << ff.response.harmonics << ", tolerance " << ff.trim.tolerance << "\n";
+  if (!ff.aero.c81_file.empty())
+    o << "  airfoil: C81 table " << ff.aero.c81_file << "\n           sha256 " << ff.aero.c81_sha256 << "\n";
+  else
+    o << "  airfoil: linear (AERO card)\n";
   for (const auto& p : r.points) {
     o << "\n  point " << p.label << ": " << p.status << "\n";
     if (!p.ok() && p.trim.history.empty()) {
@@ -229,6 +233,7 @@ std::string forward_flight_summary(const solve::ForwardFlightResults& r) {
 void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const solve::ForwardFlightResults& r) {
   const solve::FlightPoint* p = first_converged(r);
   const model::ForwardFlightCase& ff = ac.forward;
+  if (!ff.aero.c81_file.empty()) j["airfoil_table"] = {{"path", ff.aero.c81_file}, {"sha256", ff.aero.c81_sha256}};
   auto trim_json = [&](const solve::FlightPoint& q) {
     nlohmann::json vars = nlohmann::json::object(), hist = nlohmann::json::array(), res = nlohmann::json::object();
     for (size_t i = 0; i < r.trim_variable_names.size() && q.trim_variables.size(); ++i) {

@@ -7,13 +7,21 @@
 #include <sstream>
 
 #include "deck/model_builder.hpp"
-#include "report/atomic_file.hpp"
+#include "report/output_set.hpp"
 #include "report/listing.hpp"
 #include "report/results_json.hpp"
 
 namespace imra::report {
 
 namespace {
+// Messages of the figure writer name the staging folder; the user sees the output folder.
+std::string shown_in(std::string text, const std::string& staging, const std::string& out_dir) {
+  if (staging.empty()) return text;
+  for (size_t at = text.find(staging); at != std::string::npos; at = text.find(staging, at + out_dir.size()))
+    text.replace(at, staging.size(), out_dir);
+  return text;
+}
+
 // Read, check and build; every diagnostic (warnings too) lands in `diag` and is
 // printed to `err`. nullopt when the deck has errors.
 std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_into(const std::string& path, std::ostream& err,
@@ -40,10 +48,14 @@ std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::s
   return load_into(path, err, diag);
 }
 
-CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
+CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& progress) {
   CaseResults r;
   r.deck = std::move(d);
+  auto stage = [&](const std::string& s) {
+    if (progress) progress(s);
+  };
   if (!ac.tune.empty()) {
+    stage("tuning " + std::to_string(ac.tune.size()) + " stiffness factor(s)");
     r.tuning = solve::tune_frequencies(ac.rotor, ac.tune, ac.n_elements, ac.modes.pitch);
     if (!r.tuning->converged) {
       std::ostringstream o;
@@ -56,6 +68,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       throw SolverFailure(o.str());
     }
   }
+  stage("rotating modes: " + std::to_string(ac.n_elements) + " elements");
   r.modes = fem::rotating_modes(ac.rotor, ac.n_elements, ac.modes.pitch);
   try {
     r.basis = fem::select_modal_basis(r.modes, ac.modes);
@@ -63,6 +76,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
     throw SolverFailure(e.what());
   }
   for (const auto& L : ac.statics) {
+    stage("static load case " + std::to_string(r.statics.size() + 1) + "/" + std::to_string(ac.statics.size()));
     CaseResults::StaticCase sc{L, solve::solve_static(ac.rotor, ac.n_elements, ac.structure, ac.modes.pitch, L), {}};
     auto fail = [&](const solve::StaticResult& s) {
       std::ostringstream o;
@@ -84,10 +98,13 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       }
     r.statics.push_back(std::move(sc));
   }
+  if (ac.fan.requested) stage("fan plot: " + std::to_string(ac.fan.steps + 1) + " rotor speeds");
   if (ac.fan.requested)
     r.fan = fem::fan_plot(ac.rotor, ac.n_elements, ac.modes.pitch, ac.fan, ac.modes.n_print);
   if (ac.forward.requested) {
-    r.forward = solve::solve_forward_flight(ac, ac.rotor, r.modes, r.basis);
+    stage("forward flight");
+    r.forward = solve::solve_forward_flight(ac, ac.rotor, r.modes, r.basis,
+                                            [&](const std::string& p) { stage("forward flight " + p); });
     // One point: a failure is a solver failure (no results). A sweep keeps its
     // failed points, marked, and run_deck exits non-zero after writing.
     if (!ac.forward.sweep && !r.forward->all_converged()) {
@@ -100,7 +117,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
 }
 
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
-             std::ostream& err, const AfterWrite& after_write) {
+             std::ostream& err, const AfterWrite& after_write, std::ostream* progress) {
   deck::Diagnostics diag;
   auto loaded = load_into(deck_path, err, diag);
   if (!loaded) {
@@ -114,28 +131,40 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   }
   CaseResults r;
   try {
-    r = solve_case(std::move(loaded->first), std::move(loaded->second));
+    Progress tell;
+    if (progress) tell = [&](const std::string& s) { *progress << "imra: " << deck_path << ": " << s << std::endl; };
+    r = solve_case(std::move(loaded->first), std::move(loaded->second), tell);
   } catch (const SolverFailure& e) {
+    err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
+    return kExitSolverFailure;
+  } catch (const fem::EigenproblemFailure& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;
   }
   const std::string listing = listing_text(r, diag);
   const std::string json = results_json(r).dump(2) + "\n";
+  // The whole output set as one unit (report/output_set.hpp): staged, then committed.
+  int rc = kExitOk;
+  std::ostringstream figure_out, figure_err;
+  std::string staging;
   try {
-    std::filesystem::create_directories(out_dir);
-    const std::string base = (std::filesystem::path(out_dir) / r.analysis.name).string();
-    write_file_atomically(base + ".json", json);
-    write_file_atomically(base + ".out", listing);
+    OutputSet set(out_dir, r.analysis.name);
+    staging = set.staging_dir();
+    set.add(r.analysis.name + ".json", json);
+    set.add(r.analysis.name + ".out", listing);
     if (r.forward)
-      for (const auto& [name, text] : tip_response_csv(r.analysis.name, *r.forward))
-        write_file_atomically((std::filesystem::path(out_dir) / name).string(), text);
-    out << run_summary(r);
-    out << "  wrote " << base << ".out and " << base << ".json\n";
+      for (const auto& [name, text] : tip_response_csv(r.analysis.name, *r.forward)) set.add(name, text);
+    if (after_write) rc = after_write(r, staging, figure_out, figure_err);
+    set.commit();
   } catch (const std::exception& e) {
-    err << "imra: " << e.what() << "\n";
+    err << shown_in(figure_err.str(), staging, out_dir) << "imra: " << e.what()
+        << "\nimra: " << deck_path << ": outputs not written (the previous outputs of the case, if any, are unchanged)\n";
     return kExitOutputError;
   }
-  int rc = after_write ? after_write(r, out_dir, out, err) : kExitOk;
+  const std::string base = (std::filesystem::path(out_dir) / r.analysis.name).string();
+  out << run_summary(r);
+  out << "  wrote " << base << ".out and " << base << ".json\n" << shown_in(figure_out.str(), staging, out_dir);
+  err << shown_in(figure_err.str(), staging, out_dir);
   if (r.forward && !r.forward->all_converged()) {
     err << "imra: " << deck_path << ": some sweep points did not converge (marked in the listing and results):\n";
     for (const auto& p : r.forward->points)

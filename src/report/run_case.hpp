@@ -50,8 +50,11 @@ class SolverFailure : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Told each stage of a run as it starts ("rotating modes: 200 elements, 2000 dofs").
+using Progress = std::function<void(const std::string& stage)>;
+
 // Solves an analysis case (throws SolverFailure with the history on non-convergence).
-CaseResults solve_case(deck::Deck deck, model::AnalysisCase analysis);
+CaseResults solve_case(deck::Deck deck, model::AnalysisCase analysis, const Progress& progress = {});
 
 // Reads a deck; on errors prints them to `err` and returns nullopt.
 std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::string& path, std::ostream& err);
@@ -62,7 +65,9 @@ using AfterWrite = std::function<int(const CaseResults& results, const std::stri
                                      std::ostream& err)>;
 
 // imra run / imra check. Returns the exit code.
+// imra run / imra check. Returns the exit code. With `progress` set, a line per stage
+// of the run ("imra: <deck>: rotating modes ...") goes there (imra run prints it on stderr).
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
-             std::ostream& err, const AfterWrite& after_write = {});
+             std::ostream& err, const AfterWrite& after_write = {}, std::ostream* progress = nullptr);
 
 }  // namespace imra::report

@@ -8,6 +8,7 @@
 
 #include "report/atomic_file.hpp"
 #include "report/results_json.hpp"
+#include "testing/unique_temp_dir.hpp"
 
 namespace imra::report {
 
@@ -24,8 +25,8 @@ const std::string kBaseline = std::string(IMRA_SOURCE_DIR) + "/decks/baseline.de
 
 // The same deck gives the same bytes.
 TEST(RunCase, Reproducible) {
-  const fs::path d = fs::temp_directory_path() / "imra_run_case_test";
-  fs::remove_all(d);
+  const imra::testing::UniqueTempDir tmp("imra_run_case_test");
+  const fs::path d = tmp.path();
   std::ostringstream out, err;
   ASSERT_EQ(run_deck(kBaseline, (d / "a").string(), false, out, err), kExitOk) << err.str();
   ASSERT_EQ(run_deck(kBaseline, (d / "b").string(), false, out, err), kExitOk) << err.str();
@@ -51,9 +52,8 @@ TEST(RunCase, Reproducible) {
 // A sweep whose first point cannot trim (hover, zero pitch: the inflow equation
 // is 0/0) marks that point, still runs the others, writes everything, and exits 3.
 TEST(RunCase, SweepMarksFailedPointsAndRunsTheOthers) {
-  const fs::path d = fs::temp_directory_path() / "imra_sweep_failure_test";
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const imra::testing::UniqueTempDir tmp("imra_sweep_failure_test");
+  const fs::path d = tmp.path();
   {
     std::ofstream f(d / "sweep.deck");
     f << "UNITS, NONDIM\nTITLE sweep with a failing point\nROTOR, 4, 1.0, 1.0, 0.0, 0.0, 5.305168906\n"
@@ -79,19 +79,18 @@ TEST(RunCase, SweepMarksFailedPointsAndRunsTheOthers) {
 }
 
 TEST(RunCase, CheckOnlyWritesNothing) {
-  const fs::path d = fs::temp_directory_path() / "imra_check_only_test";
-  fs::remove_all(d);
+  const imra::testing::UniqueTempDir tmp("imra_check_only_test");
+  const fs::path d = tmp.path();
   std::ostringstream out, err;
-  EXPECT_EQ(run_deck(kBaseline, d.string(), true, out, err), kExitOk);
-  EXPECT_FALSE(fs::exists(d));
+  EXPECT_EQ(run_deck(kBaseline, (d / "out").string(), true, out, err), kExitOk);
+  EXPECT_FALSE(fs::exists(d / "out"));
   EXPECT_NE(out.str().find("deck is valid"), std::string::npos);
 }
 
 TEST(AtomicFile, FailureLeavesNothing) {
-  const fs::path d = fs::temp_directory_path() / "imra_atomic_test";
-  fs::remove_all(d);
+  const imra::testing::UniqueTempDir tmp("imra_atomic_test");
+  const fs::path d = tmp.path();
   EXPECT_THROW(write_file_atomically((d / "missing_dir" / "x.json").string(), "{}"), std::runtime_error);
-  fs::create_directories(d);
   write_file_atomically((d / "x.json").string(), "one");
   write_file_atomically((d / "x.json").string(), "two");
   EXPECT_EQ(slurp(d / "x.json"), "two");

@@ -94,7 +94,8 @@ struct PointSetup {
 }  // namespace
 
 ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const model::RotorModel& rotor,
-                                          const fem::ModalSolution& modes, const std::vector<int>& basis) {
+                                          const fem::ModalSolution& modes, const std::vector<int>& basis,
+                                          const std::function<void(const std::string&)>& progress) {
   const model::ForwardFlightCase& ff = ac.forward;
   ForwardFlightResults out;
   std::unique_ptr<aero::AirfoilTable> table;
@@ -163,6 +164,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   std::vector<ModeExponent> previous;
   for (size_t k = 0; k < points.size(); ++k) {
     const PointSetup& ps = points[k];
+    if (progress) progress("point " + std::to_string(k + 1) + "/" + std::to_string(points.size()) + " (" + labels[k] + ")");
     FlightPoint fp;
     fp.value = values[k];
     fp.label = labels[k];

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 // The forward-flight analysis of one deck: for each point (one, or each value
 // of a sweep) the coupled trim (harmonic balance + trim equations, Ceres), the
 // periodic response by the deck's method with the trim corrected on it, the
@@ -65,7 +66,9 @@ struct ForwardFlightResults {
 };
 
 // `rotor`: the tuned model; `modes`/`basis`: its rotating modes and the basis.
+// `progress` (if set) is told the point about to be solved: "point 3/12 (mu = 0.200)".
 ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const model::RotorModel& rotor,
-                                          const fem::ModalSolution& modes, const std::vector<int>& basis);
+                                          const fem::ModalSolution& modes, const std::vector<int>& basis,
+                                          const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace imra::solve
