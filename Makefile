@@ -7,7 +7,7 @@ CMAKE_FLAGS = -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
               -DCMAKE_INSTALL_PREFIX=$(PREFIX) \
               -DCMAKE_CXX_FLAGS="$(CXXFLAGS_EXTRA)"
 
-.PHONY: all setup configure build run test validate bench docs install clean
+.PHONY: all setup configure build run test validate bench docs install clean sanitize fuzz fuzz-smoke
 
 all: build
 
@@ -41,6 +41,28 @@ bench: build
 docs: build
 	$(BUILD_DIR)/bin/imra cards --markdown > doc/deck-reference.md
 	$(BUILD_DIR)/bin/imra cards --template > decks/template.deck
+
+# ASan + UBSan build (RelWithDebInfo) in its own folder, then the quick tests under it
+# (doc/fuzzing.md). LeakSanitizer ignores the one leak inside libOSMesa itself.
+SANITIZE_DIR    ?= build-asan
+SANITIZE_LABELS ?= quick
+SANITIZE_FLAGS   = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
+sanitize:
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CXX) \
+	      -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
+	      -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	cmake --build $(SANITIZE_DIR) -j $(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan-suppressions.txt \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j $(JOBS) -L '$(SANITIZE_LABELS)'
+
+# The deck fuzzer (clang + libFuzzer; skipped when missing): a short fixed-seed run, or a long one.
+fuzz-smoke:
+	./tools/fuzz-deck.sh smoke
+
+fuzz:
+	./tools/fuzz-deck.sh run $(FUZZ_ARGS)
 
 install: build
 	cmake --install $(BUILD_DIR)

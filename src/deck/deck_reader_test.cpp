@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "deck/content_hash.hpp"
@@ -165,6 +166,50 @@ TEST(ContentHash, Sha256Vectors) {
   EXPECT_EQ(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
   EXPECT_EQ(sha256_hex("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
             "248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+}
+
+}  // namespace imra::deck
+
+namespace imra::deck {
+
+// A free-field line is not an 80-column card image: a long one reads whole.
+TEST(DeckReader, FreeFieldLinesAreNotCutAtColumn80) {
+  const fs::path d = scratch();
+  const std::string blsta =
+      "BLSTA, 0.000000000000, 5.770000000000, 5.77+4, 1.71+5, 1.32+4, , 0.000000000000, 0.125000000000, "
+      "0.0, 0.0, 0.275000000000, 0.0\n";
+  ASSERT_GT(blsta.size(), 81u);
+  Diagnostics diag;
+  write(d / "f.deck", blsta + "BLSTA, 5.0, 5.77, 5.77+4, 1.71+5, 1.32+4, , 0.0, 0.125, 0.0, 0.0, 0.275, 0.0\n" + kTail);
+  Deck deck = read_deck((d / "f.deck").string(), diag);
+  EXPECT_FALSE(diag.has_errors());
+  ASSERT_NE(deck.first("BLSTA"), nullptr);
+  EXPECT_DOUBLE_EQ(deck.first("BLSTA")->real("CHORD"), 0.275);
+}
+
+// The echoed source line of a diagnostic: cut to 160 columns around the caret, control
+// and non-ASCII bytes escaped, the caret still under the field.
+TEST(Diagnostics, EchoedLineIsCutAndEscaped) {
+  std::string line = std::string(3000, 'x') + "\x01\xff" + "BAD" + std::string(3000, 'y');
+  Diagnostic dg;
+  dg.where.file = std::make_shared<const std::string>("f.deck");
+  dg.where.line = 1;
+  dg.where.column = 3003;  // the 'B' of BAD
+  dg.where.text = std::make_shared<const std::string>(line);
+  dg.width = 3;
+  dg.message = "a message with a \x02 byte";
+  const std::string text = format_diagnostic(dg);
+  std::istringstream in(text);
+  std::string head, echo, caret;
+  std::getline(in, head);
+  std::getline(in, echo);
+  std::getline(in, caret);
+  EXPECT_NE(head.find("\\x02"), std::string::npos);
+  EXPECT_LE(echo.size(), 4u + 160u + 6u);
+  EXPECT_NE(echo.find("\\x01\\xffBAD"), std::string::npos);
+  EXPECT_EQ(echo.find('\x01'), std::string::npos);
+  EXPECT_EQ(caret.find('^'), echo.find("BAD"));
+  EXPECT_EQ(caret.substr(caret.find('^')), "^~~");
 }
 
 }  // namespace imra::deck

@@ -86,7 +86,7 @@ std::string format_diagnostic(const Diagnostic& d) {
       out += std::string(e.width - 1, '~') + "\n";
     }
   }
-  if (!d.hint.empty()) out += d.where.str() + ": note: " + d.hint + "\n";
+  if (!d.hint.empty()) out += escape_controls(d.where.str()) + ": note: " + escape_controls(d.hint) + "\n";
   return out;
 }
 

@@ -49,6 +49,8 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
     only(!s.composite || s.shape == model::SectionChoice::Shape::Box, "LAYUP", "needs SHAPE = BOX");
     only(!s.warping || s.shape == model::SectionChoice::Shape::Box, "WARPING", "needs SHAPE = BOX");
     only(!table || s.shape == model::SectionChoice::Shape::Rectangle, "SHEAR", "needs SHAPE = RECT");
+    only(s.shape != model::SectionChoice::Shape::Box || 2 * s.t2_ratio < s.width_ratio, "T2",
+         "violates 2 T2 < WIDTH: the box's two side walls must fit in its width");
     only(!(ac.rotor.extensible && s.shape == model::SectionChoice::Shape::Box), "SHAPE",
          "cannot be used with STRUCT TENSION = AXIAL: a box cannot be calibrated to EA as well (use RECT or ELLIPSE)");
     if ((*c)["PLY"].given && !s.composite)
@@ -57,6 +59,12 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
       const Card* m = deck.first("COMPMAT");
       if (!m) diag.error(c->where, "SECTION LAYUP = COMP needs a COMPMAT card (lamina properties)", 7);
       else s.e1 = m->real("E1"), s.e2 = m->real("E2"), s.g12 = m->real("G12"), s.nu12 = m->real("NU12");
+      // An orthotropic lamina's compliance is positive definite only if NU12^2 < E1 / E2.
+      if (m && !(s.nu12 * s.nu12 < s.e1 / s.e2))
+        diag.error((*m)["NU12"].where,
+                   m->describe("NU12") + " = " + m->text("NU12") + " violates NU12^2 < E1 / E2 = " + m->text("E1") +
+                       " / " + m->text("E2") + " (the lamina's compliance must be positive definite)",
+                   (*m)["NU12"].width);
     }
     auto points = deck.all("SHEARTB");
     if (table) {

@@ -127,3 +127,26 @@ TEST(RotatingModes, BasisNeedsEnoughModesOfEachKind) {
 }
 
 }  // namespace imra::fem
+
+namespace imra::fem {
+
+// No torsional inertia (KM1 = KM2 = 0): the mass matrix is singular, and the failure is a
+// reported eigenproblem failure naming the fields, not an internal error.
+TEST(RotatingModes, SingularMassMatrixIsAReportedFailure) {
+  const model::RotorModel r = uniform_blade(0.01, 0.03, 0.0023, 0.0);
+  try {
+    (void)rotating_modes(r, 6, 0.0);
+    FAIL() << "no failure for a blade without torsional inertia";
+  } catch (const EigenproblemFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("KM1, KM2"), std::string::npos) << e.what();
+  }
+}
+
+// Stiffnesses twelve decades above the centrifugal stiffness: the modes cannot be solved
+// in double precision, and the residual check says so; the baseline blade passes it.
+TEST(RotatingModes, ResidualCheckCatchesABadlyConditionedProblem) {
+  EXPECT_NO_THROW((void)rotating_modes(model::baseline_rotor(), 10, 0.0));
+  EXPECT_THROW((void)rotating_modes(uniform_blade(1e12, 0.03, 0.0023), 10, 0.0), EigenproblemFailure);
+}
+
+}  // namespace imra::fem

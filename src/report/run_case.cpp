@@ -8,6 +8,7 @@
 
 #include "deck/model_builder.hpp"
 #include "report/output_set.hpp"
+#include "structure/section_model.hpp"
 #include "report/listing.hpp"
 #include "report/results_json.hpp"
 
@@ -139,6 +140,10 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
     return kExitSolverFailure;
   } catch (const fem::EigenproblemFailure& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
+    return kExitSolverFailure;
+  } catch (const structure::SectionCalibrationError& e) {
+    err << "imra: " << deck_path << ": the structural operator cannot be built; no results written\n"
+        << e.what() << "\n";
     return kExitSolverFailure;
   }
   const std::string listing = listing_text(r, diag);

@@ -78,6 +78,41 @@ TEST(RunCase, SweepMarksFailedPointsAndRunsTheOthers) {
   EXPECT_EQ(j["status"], "some sweep points failed");
 }
 
+// An AIRFOIL FILE named inside an INCLUDEd file in a subfolder is found beside that
+// file whatever the working folder (a decoy table of the same name in the working
+// folder is not used): the same deck run from two folders gives the same bytes.
+TEST(RunCase, FilesNamedInAnIncludeAreRelativeToIt) {
+  const imra::testing::UniqueTempDir tmp("imra_include_paths");
+  const fs::path d = tmp.path();
+  fs::create_directories(d / "blade");
+  fs::create_directories(d / "elsewhere");
+  fs::copy_file(std::string(IMRA_SOURCE_DIR) + "/decks/airfoils/synthetic0012.c81", d / "blade" / "naca.c81");
+  std::ofstream(d / "elsewhere" / "naca.c81") << "not a C81 table\n";
+  std::ofstream(d / "blade" / "aero.inc") << "AIRFOIL, naca.c81, 0.6\n";
+  std::ofstream(d / "ff.deck")
+      << "UNITS, NONDIM\nROTOR, 4, 1.0, 1.0, 0.0, 0.0, 5.305168906\n"
+         "BLSTA, 0.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "BLSTA, 1.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "FLIGHT, 0.2\nMESH, 4\nMODES, 1, 1, 0\nSTRUCT, EXPLICIT, ANALYTIC\nTRIM, PRESCR, , NONE\nCONTROL, 8.0\n"
+         "INCLUDE 'blade/aero.inc'\nPERIOD, QL, 2, 16\nENDDATA\n";
+  const fs::path here = fs::current_path();
+  std::vector<std::string> json;
+  for (const fs::path& cwd : {d, d / "elsewhere"}) {
+    fs::current_path(cwd);
+    std::ostringstream out, err;
+    const int rc = run_deck((d / "ff.deck").string(), (d / ("out_" + cwd.filename().string())).string(), false, out, err);
+    fs::current_path(here);
+    ASSERT_EQ(rc, kExitOk) << err.str();
+    json.push_back(slurp(d / ("out_" + cwd.filename().string()) / "ff.json"));
+    const std::string listing = slurp(d / ("out_" + cwd.filename().string()) / "ff.out");
+    EXPECT_NE(listing.find("airfoil: C81 table " + (d / "blade" / "naca.c81").string()), std::string::npos);
+  }
+  EXPECT_EQ(json[0], json[1]);
+  const auto j = nlohmann::json::parse(json[0]);
+  EXPECT_EQ(j["airfoil_table"]["path"], (d / "blade" / "naca.c81").string());
+  EXPECT_EQ(j["airfoil_table"]["sha256"].get<std::string>().size(), 64u);
+}
+
 TEST(RunCase, CheckOnlyWritesNothing) {
   const imra::testing::UniqueTempDir tmp("imra_check_only_test");
   const fs::path d = tmp.path();

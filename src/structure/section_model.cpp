@@ -156,8 +156,8 @@ CalibratedBox composite_box(const StationStiffness& k, const BoxSpec& spec) {
   const double target = k.ei_lag / k.ei_flap;
   double lo = 2.0 * spec.t1 * 1.0001, hi = 50.0 * spec.width;
   if (!((ratio_at(lo) - target) * (ratio_at(hi) - target) < 0))
-    throw std::invalid_argument("composite_box: no box height gives EI_lag / EI_flap = " + std::to_string(target) +
-                                " with these width and wall thicknesses");
+    throw SectionCalibrationError("SECTION SHAPE = BOX: no box height gives the station's EI_lag / EI_flap = " +
+                                  std::to_string(target) + " with the card's WIDTH, T1 and T2");
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
     ((ratio_at(mid) - target) * (ratio_at(lo) - target) > 0 ? lo : hi) = mid;

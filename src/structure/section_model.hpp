@@ -10,6 +10,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "structure/composite_lamina.hpp"
@@ -103,6 +104,13 @@ struct CalibratedBox {
   SectionModel section;
   BoxDimensions dimensions;
   double scale_axial = 1.0, scale_shear = 1.0;
+};
+// The box cannot be given the station's stiffnesses (no height gives its EI_lag / EI_flap
+// with the SECTION card's width and walls): a property of the input, reported as a solver
+// failure by the run (report/run_case.cpp), not an internal error.
+class SectionCalibrationError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
 };
 CalibratedBox composite_box(const StationStiffness& k, const BoxSpec& spec);
 
