@@ -126,7 +126,8 @@ std::vector<CardSpec> declare() {
                 real("KM1", D::Length, "Mass radius of gyration about the chord line (thickness-wise).")
                     .def("0.0")
                     .ge(0),
-                real("KM2", D::Length, "Mass radius of gyration about the normal to the chord (chordwise).")
+                real("KM2", D::Length, "Mass radius of gyration about the normal to the chord (chordwise). "
+                                       "KM1^2 + KM2^2 must exceed EG^2 at every station (torsion inertia).")
                     .def("0.0")
                     .ge(0),
                 real("EG", D::Length, "Centre-of-mass offset from the elastic axis, + toward the leading edge.")

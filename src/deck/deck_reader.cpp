@@ -40,11 +40,11 @@ struct Reader {
   DeckText out;
   Sha256 hash;
   std::vector<std::string> stack;  // canonical paths being read (INCLUDE cycle detection)
-  std::shared_ptr<const std::string> folder;  // of the file being read (SourceLocation::folder)
   CardRecord* open = nullptr;      // card that continuation lines extend
   std::string open_marker;         // its field-10 marker
   int open_lines = 0;              // physical lines in the open card so far
   bool ended = false;
+  std::shared_ptr<const std::string> folder;  // of the file being read (SourceLocation::folder)
 
   void close_card() {
     open = nullptr;

@@ -27,7 +27,7 @@ std::string fmt(double v) {
 // blade section may be"): the torsion dof has rotary inertia, and masses and
 // stiffnesses lie within the decades a double-precision eigenproblem resolves.
 void check_sections(const std::vector<const Card*>& cards, const std::vector<model::Station>& st, Diagnostics& diag) {
-  constexpr double kMinStiffness = 1e-8, kMaxStiffness = 1e6, kMaxAxial = 1e12, kMassDecades = 1e6;
+  constexpr double kMinStiffness = 1e-8, kMaxStiffness = 1e4, kMaxAxial = 1e10, kMassDecades = 1e6;
   for (size_t i = 0; i < st.size(); ++i) {
     const Card& c = *cards[i];
     const model::SectionProperties& p = st[i].p;

@@ -38,11 +38,16 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
       if (!(r <= kModeResidualTolerance)) bad = true;
       worst << "\n    mode " << k + 1 << "  omega^2 = " << lambda << "  residual = " << r;
     }
-    if (bad)
-      throw EigenproblemFailure("rotating modes: the eigenproblem is too badly conditioned to solve (relative residual "
-                                "above " + std::to_string(kModeResidualTolerance) + "; stiffnesses many decades "
-                                "apart?)\n  mode residuals ||K q - omega^2 M q|| / (||K q|| + |omega^2| ||M q||):" +
-                                worst.str());
+    if (bad) {
+      std::ostringstream o;
+      o << "rotating modes: the eigenproblem is too badly conditioned to solve to working accuracy (a relative "
+           "residual above "
+        << kModeResidualTolerance
+        << "; stiffnesses many decades above the centrifugal stiffness?)\n  mode residuals ||K q - omega^2 M q|| / "
+           "(||K q|| + |omega^2| ||M q||):"
+        << worst.str();
+      throw EigenproblemFailure(o.str());
+    }
   }
 
   std::array<int, kModeKinds> count{0, 0, 0, 0};

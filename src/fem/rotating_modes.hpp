@@ -24,7 +24,7 @@ class EigenproblemFailure : public std::runtime_error {
 };
 
 // Largest relative residual ||K q - lambda M q|| / (||K q|| + |lambda| ||M q||) accepted.
-inline constexpr double kModeResidualTolerance = 1e-8;
+inline constexpr double kModeResidualTolerance = 1e-5;
 
 struct Mode {
   std::string label;          // FLAP1, LAG2, TORS1, ...

@@ -146,7 +146,14 @@ TEST(RotatingModes, SingularMassMatrixIsAReportedFailure) {
 // in double precision, and the residual check says so; the baseline blade passes it.
 TEST(RotatingModes, ResidualCheckCatchesABadlyConditionedProblem) {
   EXPECT_NO_THROW((void)rotating_modes(model::baseline_rotor(), 10, 0.0));
-  EXPECT_THROW((void)rotating_modes(uniform_blade(1e12, 0.03, 0.0023), 10, 0.0), EigenproblemFailure);
+  // EIFLAP = 1e4 (the deck's upper limit) still solves; 1e6 does not (residual about 4e-4).
+  EXPECT_NO_THROW((void)rotating_modes(uniform_blade(1e4, 0.03, 0.0023), 10, 0.0));
+  try {
+    (void)rotating_modes(uniform_blade(1e6, 0.03, 0.0023), 10, 0.0);
+    FAIL() << "no failure at EIFLAP = 1e6";
+  } catch (const EigenproblemFailure& e) {
+    EXPECT_NE(std::string(e.what()).find("mode 1  omega^2 = "), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace imra::fem

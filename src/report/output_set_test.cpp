@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "report/run_case.hpp"
+#include "testing/file_text.hpp"
 #include "testing/unique_temp_dir.hpp"
 
 namespace imra::report {
@@ -22,12 +23,7 @@ namespace imra::report {
 namespace {
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return imra::testing::file_text(p); }
 void put(const fs::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
 
 std::set<std::string> entries(const fs::path& d) {

@@ -8,18 +8,14 @@
 
 #include "report/atomic_file.hpp"
 #include "report/results_json.hpp"
+#include "testing/file_text.hpp"
 #include "testing/unique_temp_dir.hpp"
 
 namespace imra::report {
 
 namespace {
 namespace fs = std::filesystem;
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return imra::testing::file_text(p); }
 const std::string kBaseline = std::string(IMRA_SOURCE_DIR) + "/decks/baseline.deck";
 }  // namespace
 
@@ -111,6 +107,21 @@ TEST(RunCase, FilesNamedInAnIncludeAreRelativeToIt) {
   const auto j = nlohmann::json::parse(json[0]);
   EXPECT_EQ(j["airfoil_table"]["path"], (d / "blade" / "naca.c81").string());
   EXPECT_EQ(j["airfoil_table"]["sha256"].get<std::string>().size(), 64u);
+}
+
+// A run tells each stage on the progress stream as it starts; without one it is silent.
+TEST(RunCase, ProgressLinePerStage) {
+  const imra::testing::UniqueTempDir tmp("imra_progress");
+  std::ofstream(tmp / "p.deck") << "UNITS, NONDIM\nROTOR, 4, 1.0, 1.0, 0.0, 0.0\n"
+                                   "BLSTA, 0.0, 1.0, 0.01, 0.03, 0.0023, , 0.0, 0.025\n"
+                                   "BLSTA, 1.0, 1.0, 0.01, 0.03, 0.0023, , 0.0, 0.025\n"
+                                   "MESH, 4\nMODES, 1, 1, 1\nFANPLOT, 0.0, 1.0, 2\nENDDATA\n";
+  std::ostringstream out, err, progress;
+  ASSERT_EQ(run_deck((tmp / "p.deck").string(), (tmp / "out").string(), false, out, err, {}, &progress), kExitOk)
+      << err.str();
+  EXPECT_NE(progress.str().find("p.deck: rotating modes: 4 elements\n"), std::string::npos) << progress.str();
+  EXPECT_NE(progress.str().find("p.deck: fan plot: 3 rotor speeds\n"), std::string::npos) << progress.str();
+  EXPECT_EQ(err.str(), "");
 }
 
 TEST(RunCase, CheckOnlyWritesNothing) {
