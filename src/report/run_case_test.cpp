@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "report/atomic_file.hpp"
@@ -19,15 +20,32 @@ std::string slurp(const fs::path& p) { return imra::testing::file_text(p); }
 const std::string kBaseline = std::string(IMRA_SOURCE_DIR) + "/decks/baseline.deck";
 }  // namespace
 
-// The same deck gives the same bytes.
+// The same deck gives the same bytes: every file of the output set, with a small deck
+// (modes, fan plot, a forward-flight point with its Floquet exponents and tip CSV).
 TEST(RunCase, Reproducible) {
-  const imra::testing::UniqueTempDir tmp("imra_run_case_test");
+  const imra::testing::UniqueTempDir tmp("imra_run_case_repro");
+  const fs::path d = tmp.path();
+  std::ofstream(d / "small.deck")
+      << "UNITS, NONDIM\nROTOR, 4, 1.0, 1.0, 0.0, 0.0, 5.305168906\n"
+         "BLSTA, 0.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "BLSTA, 1.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "FLIGHT, 0.2\nMESH, 4\nMODES, 1, 1, 0\nFANPLOT, 0.0, 1.2, 3\nSTRUCT, EXPLICIT, ANALYTIC\n"
+         "TRIM, PRESCR, , NONE\nCONTROL, 8.0\nPERIOD, QL, 2, 16\nFLOQUET\nENDDATA\n";
+  std::ostringstream out, err;
+  ASSERT_EQ(run_deck((d / "small.deck").string(), (d / "a").string(), false, out, err), kExitOk) << err.str();
+  ASSERT_EQ(run_deck((d / "small.deck").string(), (d / "b").string(), false, out, err), kExitOk) << err.str();
+  std::set<std::string> files;
+  for (const auto& e : fs::directory_iterator(d / "a")) files.insert(e.path().filename().string());
+  EXPECT_EQ(files, (std::set<std::string>{"small.json", "small.out", "small_tip.csv"}));
+  for (const auto& f : files) EXPECT_EQ(slurp(d / "a" / f), slurp(d / "b" / f)) << f;
+}
+
+// The baseline deck's listing and results have every section of the main job.
+TEST(RunCase, BaselineListingAndResults) {
+  const imra::testing::UniqueTempDir tmp("imra_run_case_baseline");
   const fs::path d = tmp.path();
   std::ostringstream out, err;
   ASSERT_EQ(run_deck(kBaseline, (d / "a").string(), false, out, err), kExitOk) << err.str();
-  ASSERT_EQ(run_deck(kBaseline, (d / "b").string(), false, out, err), kExitOk) << err.str();
-  EXPECT_EQ(slurp(d / "a" / "baseline.json"), slurp(d / "b" / "baseline.json"));
-  EXPECT_EQ(slurp(d / "a" / "baseline.out"), slurp(d / "b" / "baseline.out"));
   const auto j = nlohmann::json::parse(slurp(d / "a" / "baseline.json"));
   EXPECT_EQ(j["schema"], kResultsSchema);
   EXPECT_EQ(j["modal_basis"].size(), 6u);
@@ -42,7 +60,7 @@ TEST(RunCase, Reproducible) {
   EXPECT_TRUE(j["response"]["converged"].get<bool>());
   EXPECT_EQ(j["stability"]["exponents"].size(), 6u);
   EXPECT_EQ(j["response"]["azimuth_deg"].size(), 72u);
-  EXPECT_EQ(slurp(d / "a" / "baseline_tip.csv"), slurp(d / "b" / "baseline_tip.csv"));
+  EXPECT_TRUE(fs::exists(d / "a" / "baseline_tip.csv"));
 }
 
 // A sweep whose first point cannot trim (hover, zero pitch: the inflow equation
