@@ -56,7 +56,7 @@
 #include "solve/periodic_response.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
-#include "solve/trim.hpp"
+#include "solve/harmonic_balance_trim.hpp"
 
 namespace {
 

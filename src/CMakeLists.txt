@@ -34,7 +34,9 @@ add_library(imra_core
   solve/blade_equations.cpp
   solve/periodic_response.cpp
   solve/trim.cpp
-  solve/ode_integration.cpp
+  solve/harmonic_balance_trim.cpp
+  solve/cvode_integrator.cpp
+  solve/transition_matrix.cpp
   solve/linear_periodic.cpp
   solve/quasilinearization.cpp
   solve/stability.cpp

@@ -6,6 +6,10 @@
 
 namespace imra::aero {
 
+double Inflow::glauert_residual(double ct, double mu_x, double mu_y, double lambda, double lambda_i) {
+  return lambda_i - ct / (2.0 * std::sqrt(mu_x * mu_x + mu_y * mu_y + lambda * lambda));
+}
+
 UniformInflow glauert_inflow(double ct, double mu, double alpha) {
   if (!(ct > 0)) throw std::invalid_argument("glauert_inflow: C_T must be > 0");
   if (!(mu >= 0)) throw std::invalid_argument("glauert_inflow: mu must be >= 0");
@@ -16,7 +20,7 @@ UniformInflow glauert_inflow(double ct, double mu, double alpha) {
   double lambda = mt + (mu < hover ? hover : ct / (2.0 * mu));
   for (int it = 0; it < 50; ++it) {
     const double s = std::sqrt(mu * mu + lambda * lambda);
-    const double f = lambda - mt - ct / (2.0 * s);
+    const double f = Inflow::glauert_residual(ct, mu, 0.0, lambda, lambda - mt);
     out.residual_history.push_back(std::abs(f));
     out.iterations = it;
     if (std::abs(f) < 1e-15 * std::max(1.0, std::abs(lambda))) {
@@ -45,7 +49,8 @@ DreesCoefficients drees_coefficients(double mu, double lambda) {
 }
 
 double drees_inflow(const DreesCoefficients& k, double l0, double r, double psi) {
-  return l0 * (1.0 + k.kx * r * std::cos(psi) + k.ky * r * std::sin(psi));
+  const Inflow i{0.0, l0, k.kx, k.ky};
+  return i.at(r, std::cos(psi), std::sin(psi)) - i.lambda_free;
 }
 
 }  // namespace imra::aero

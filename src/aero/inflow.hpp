@@ -6,11 +6,36 @@
 //   linear: Drees' first-harmonic distribution
 //     lambda_i(r, psi) = lambda_0 (1 + kx r cos psi + ky r sin psi),
 //     kx = 4/3 (1 - cos chi - 1.8 mu^2) / sin chi,  ky = -2 mu,  chi = atan(mu / lambda) (wake skew).
+// The solvers see the inflow through one object, Inflow: the free stream's part
+// and the induced part of lambda(r, psi) that the aerodynamic operator evaluates
+// at every chord point, and the momentum equation that the trim closes.
 // (doc/theory/inflow.md)
 #include <string>
 #include <vector>
 
 namespace imra::aero {
+
+// Inflow through the disk, positive down, per Omega R:
+//   lambda(r, psi) = lambda_free + lambda_induced (1 + kx r cos psi + ky r sin psi)
+// (uniform when kx = ky = 0, Drees' linear distribution with drees_coefficients).
+struct Inflow {
+  double lambda_free = 0.0;     // from the free stream through the disk (mu tan alpha_s)
+  double lambda_induced = 0.0;  // mean induced inflow lambda_i
+  double kx = 0.0, ky = 0.0;    // Drees' first-harmonic weights
+
+  // lambda at radial position r (any scalar type: double, AD jets), psi given by its cosine and sine.
+  template <typename T>
+  T at(const T& r, const T& cos_psi, const T& sin_psi) const {
+    return T(lambda_free) + lambda_induced * (T(1.0) + kx * r * cos_psi + ky * r * sin_psi);
+  }
+  double total() const { return lambda_free + lambda_induced; }
+  // Glauert's momentum equation for the mean induced inflow, as a residual:
+  //   lambda_i - C_T / (2 sqrt(mu_x^2 + mu_y^2 + lambda^2)),  lambda = lambda_free + lambda_i.
+  double momentum_residual(double thrust_coefficient, double mu_x, double mu_y) const {
+    return glauert_residual(thrust_coefficient, mu_x, mu_y, total(), lambda_induced);
+  }
+  static double glauert_residual(double thrust_coefficient, double mu_x, double mu_y, double lambda, double lambda_i);
+};
 
 struct UniformInflow {
   double lambda = 0.0;    // total inflow ratio through the disk
@@ -28,7 +53,7 @@ struct DreesCoefficients {
 };
 DreesCoefficients drees_coefficients(double advance_ratio, double lambda);
 
-// lambda_i at (r / R, psi) for the linear inflow.
+// lambda_i at (r / R, psi) for the linear inflow (Inflow::at without the free stream's part).
 double drees_inflow(const DreesCoefficients& k, double lambda_i0, double r, double psi);
 
 }  // namespace imra::aero

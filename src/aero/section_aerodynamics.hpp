@@ -22,6 +22,7 @@
 #include <cmath>
 
 #include "aero/airfoil_table.hpp"
+#include "aero/inflow.hpp"
 #include "inertia/deformed_section.hpp"
 #include "inertia/section_inertia.hpp"
 #include "model/rotor_model.hpp"
@@ -33,13 +34,10 @@ using inertia::Vec3;
 // The air's motion relative to the hub, in the hub's non-rotating frame (x aft,
 // y toward the advancing side, z up the shaft), per Omega R:
 //   V_air = (mu_x, mu_y, -lambda(r, psi)),
-//   lambda = lambda_free + lambda_induced (1 + kx r cos psi + ky r sin psi)   (Drees, uniform if kx = ky = 0)
-// with r the radial position of the point.
+// lambda from the rotor's Inflow (aero/inflow.hpp) at the radial position r of the point.
 struct FreeStream {
   double mu_x = 0.0, mu_y = 0.0;
-  double lambda_free = 0.0;      // through the disk from the free stream (mu tan alpha_s), positive down
-  double lambda_induced = 0.0;   // mean induced inflow, positive down
-  double kx = 0.0, ky = 0.0;     // Drees' first-harmonic weights
+  Inflow inflow;  // lambda(r, psi), aero/inflow.hpp
 };
 
 struct SectionAerodynamics {
@@ -82,7 +80,7 @@ PointVelocity<T> relative_air_velocity(const inertia::DeformedSection<T>& d, dou
   using std::sin;
   Vec3<J> r = inertia::add(d.r0, inertia::scale(J(eta), d.t2));
   const J cp = cos(psi), sp = sin(psi);
-  const J lambda = J(fs.lambda_free) + fs.lambda_induced * (J(1.0) + fs.kx * r[0] * cp + fs.ky * r[0] * sp);
+  const J lambda = fs.inflow.at(r[0], cp, sp);
   // (mu_x, mu_y, -lambda) in the non-rotating frame -> rotating frame H.
   const Vec3<J> air{fs.mu_x * cp + fs.mu_y * sp, -fs.mu_x * sp + fs.mu_y * cp, -lambda};
   const Vec3<T> p = inertia::value(r), v = inertia::rate(r), a = inertia::acceleration(r);

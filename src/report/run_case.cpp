@@ -53,14 +53,14 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       o << "  last frequencies:";
       for (size_t i = 0; i < ac.tune.size(); ++i)
         o << " " << ac.tune[i].mode_label << "=" << r.tuning->frequencies[i] << " (target " << ac.tune[i].target << ")";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     }
   }
   r.modes = fem::rotating_modes(ac.rotor, ac.n_elements, ac.modes.pitch);
   try {
     r.basis = fem::select_modal_basis(r.modes, ac.modes);
   } catch (const std::runtime_error& e) {
-    throw SolverFailure(e.what());
+    throw solve::SolverError(e.what());
   }
   for (const auto& L : ac.statics) {
     CaseResults::StaticCase sc{L, solve::solve_static(ac.rotor, ac.n_elements, ac.structure, ac.modes.pitch, L), {}};
@@ -69,7 +69,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       o << "static solution (" << s.path << " path) did not converge to ||R||/||P|| < " << solve::kStaticTolerance
         << "\n  step  iteration  ||R||/||P||\n";
       for (const auto& h : s.history) o << "  " << h.step << "  " << h.iteration << "  " << h.residual << "\n";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     };
     if (!sc.result.converged) fail(sc.result);
     if (L.compare_paths)
@@ -92,7 +92,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
     // failed points, marked, and run_deck exits non-zero after writing.
     if (!ac.forward.sweep && !r.forward->all_converged()) {
       const solve::FlightPoint& p = r.forward->points.front();
-      throw SolverFailure("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
+      throw solve::SolverError("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
     }
   }
   r.analysis = std::move(ac);
@@ -115,7 +115,7 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   CaseResults r;
   try {
     r = solve_case(std::move(loaded->first), std::move(loaded->second));
-  } catch (const SolverFailure& e) {
+  } catch (const solve::SolverError& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;
   }

@@ -14,6 +14,7 @@
 #include "model/analysis_case.hpp"
 #include "solve/forward_flight.hpp"
 #include "solve/frequency_tuning.hpp"
+#include "solve/solver_error.hpp"
 #include "solve/static_solution.hpp"
 
 namespace imra::report {
@@ -45,12 +46,7 @@ struct CaseResults {
   std::optional<solve::ForwardFlightResults> forward;  // TRIM card
 };
 
-class SolverFailure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Solves an analysis case (throws SolverFailure with the history on non-convergence).
+// Solves an analysis case (throws solve::SolverError with the history on non-convergence).
 CaseResults solve_case(deck::Deck deck, model::AnalysisCase analysis);
 
 // Reads a deck; on errors prints them to `err` and returns nullopt.

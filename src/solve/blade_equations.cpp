@@ -313,6 +313,69 @@ Eigen::MatrixXd BladeEquations::mass_matrix(const Eigen::VectorXd& y, const Eige
   return M;
 }
 
+// ---- first-order state form (doc/theory/blade-equations.md, "First-order state form") ----
+
+Eigen::VectorXd BladeEquations::state(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
+                                      const Eigen::VectorXd& w) const {
+  if (w.size() != extra_states()) throw std::invalid_argument("BladeEquations::state: wrong number of extra states");
+  Eigen::VectorXd x(state_size());
+  x << y, yd, w;
+  return x;
+}
+
+Eigen::VectorXd BladeEquations::state_rate(const Eigen::VectorXd& x, double psi, const FlightState& f) const {
+  const int n = n_;
+  const Eigen::VectorXd y = x.head(n), yd = x.segment(n, n);
+  Eigen::VectorXd R0;
+  const Eigen::MatrixXd M = mass_matrix(y, yd, psi, f, &R0);
+  Eigen::VectorXd dx(state_size());
+  dx.head(n) = yd;
+  dx.segment(n, n) = -M.partialPivLu().solve(R0);
+  return dx;
+}
+
+Eigen::MatrixXd BladeEquations::state_jacobian(const Eigen::VectorXd& x, double psi, const FlightState& f) const {
+  return linearize_state(x, state_rate(x, psi, f), psi, f).A;
+}
+
+BladeEvaluation BladeEquations::evaluate_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
+                                               const FlightState& f) const {
+  const int n = n_;
+  return evaluate(x.head(n), x.segment(n, n), xdot.segment(n, n), psi, f);
+}
+
+StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
+                                                   const FlightState& f) const {
+  const int n = n_;
+  StateLinearization s;
+  s.x = x;
+  s.xdot = xdot;
+  const Eigen::VectorXd y = x.head(n), yd = x.segment(n, n), ydd = xdot.segment(n, n);
+  s.blade = linearize(y, yd, ydd, psi, f);
+  const BladeLinearization& L = s.blade;
+  s.A = Eigen::MatrixXd::Zero(state_size(), state_size());
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(L.M);
+  s.A.block(0, n, n, n).setIdentity();
+  s.A.block(n, 0, n, n) = -lu.solve(L.K);
+  s.A.block(n, n, n, n) = -lu.solve(L.C);
+  // Linear equation for the new iterate: M y'' + C y' + K y = K y_k + C y_k' + M y_k'' - R_k.
+  const Eigen::VectorXd rhs = L.K * y + L.C * yd + L.M * ydd - L.residual;
+  s.b = Eigen::VectorXd::Zero(state_size());
+  s.b.segment(n, n) = L.M.partialPivLu().solve(rhs);
+  return s;
+}
+
+Eigen::VectorXd StateLinearization::rate(const Eigen::VectorXd& x1) const {
+  const BladeLinearization& L = blade;
+  const int n = static_cast<int>(L.K.rows());
+  const Eigen::VectorXd y1 = x1.head(n), yd1 = x1.segment(n, n);
+  Eigen::VectorXd r(x1.size());
+  r.head(n) = yd1;
+  const Eigen::VectorXd rhs = L.K * (x.head(n) - y1) + L.C * (x.segment(n, n) - yd1) + L.M * xdot.segment(n, n) - L.residual;
+  r.segment(n, n) = L.M.partialPivLu().solve(rhs);
+  return r;
+}
+
 fem::FieldValues BladeEquations::deflection_at(const Eigen::VectorXd& y, double x) const {
   return fem::displacement_field(mesh_, phi_global_ * y, x);
 }

@@ -13,6 +13,13 @@
 // Derivatives by automatic differentiation (ceres::Jet, in chunks) or, for the
 // paper's finite-difference results, central differences (STRUCT JACOBIAN FD).
 // Also returns the loads the blade puts on the hub (for trim).
+//
+// The solvers (harmonic balance, quasilinearization, time integration, Floquet)
+// see the equations only through their first-order state form
+// (doc/theory/blade-equations.md, "First-order state form"):
+//   x = (y, y', w),  x' = f(psi, x):  y' = y',  y'' = -M(y, y')^-1 R(y, y', 0),  w' = g(psi, x)
+// with w an optional block of extra states (inflow states, airfoil states) that
+// the blade may carry; none yet (extra_states() == 0).
 // (doc/theory/blade-equations.md)
 #include <Eigen/Dense>
 #include <memory>
@@ -61,6 +68,19 @@ struct BladeLinearization {
   Eigen::MatrixXd hub_jacobian;  // 6 x 3n: d(force, moment) / d(y, y', y'')
 };
 
+// The state equations linearized about a point (x, x') that need not satisfy
+// them (an iterate of a periodic solver): with R, K, C, M at (y, y', y''),
+//   M dy'' + C dy' + K dy = -R   <=>   x' = A x + b,
+//   A = [0 I; -M^-1 K  -M^-1 C],  b = (0, M^-1 (K y + C y' + M y'' - R)).
+struct StateLinearization {
+  Eigen::MatrixXd A;
+  Eigen::VectorXd b;
+  BladeLinearization blade;  // R, K, C, M and the hub loads at the point
+  Eigen::VectorXd x, xdot;   // the point
+  // x' of the linearized equations at a state x1: (y1', M^-1 (K (y - y1) + C (y' - y1') + M y'' - R)).
+  Eigen::VectorXd rate(const Eigen::VectorXd& x1) const;
+};
+
 struct AeroOptions {
   const aero::AirfoilTable* table = nullptr;  // C81 table, or null for the linear airfoil
   double tip_loss = 1.0;                       // B: no lift outboard of B R
@@ -82,6 +102,23 @@ class BladeEquations {
   const model::RotorModel& rotor() const { return rotor_; }
   bool finite_difference() const { return fd_; }
 
+  // ---- first-order state form: the solvers' interface ----
+  int extra_states() const { return 0; }
+  int state_size() const { return 2 * n_ + extra_states(); }
+  // x = (y, y', w) from the modal coordinates, their rates and the extra states.
+  Eigen::VectorXd state(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& w = {}) const;
+  // x' = f(psi, x).
+  Eigen::VectorXd state_rate(const Eigen::VectorXd& x, double psi, const FlightState& f) const;
+  // df/dx at (psi, x).
+  Eigen::MatrixXd state_jacobian(const Eigen::VectorXd& x, double psi, const FlightState& f) const;
+  // The equations' residual R(y, y', y'') and hub loads at (x, x') (x' need not be f(psi, x)).
+  BladeEvaluation evaluate_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
+                                 const FlightState& f) const;
+  // The equations linearized about (x, x').
+  StateLinearization linearize_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
+                                     const FlightState& f) const;
+
+  // ---- second-order form (Eq. 40) under the state form ----
   BladeEvaluation evaluate(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                            double psi, const FlightState& f) const;
   BladeLinearization linearize(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,

@@ -200,6 +200,53 @@ TEST(BladeEquations, AutomaticJacobiansMatchCentralDifferencesInForwardFlight) {
   EXPECT_LT((e0.residual - r0 - L.M * ydd).norm(), 1e-12 * (1 + e0.residual.norm()));
 }
 
+// The first-order state form (doc/theory/blade-equations.md, "First-order state form"):
+// f solves R(y, y', f's y'') = 0; its Jacobian equals central differences of f; the
+// linearization about a point on the equations passes through it (A x + b = x', rate(x) = x'),
+// and about an off-equation iterate its b carries the residual: A x + b - x' = (0, -M^-1 R).
+TEST(BladeEquations, StateFormIsTheEquationsInFirstOrder) {
+  const BladeSetup s = make(coupled_blade(0.01, 0.03), 0.1);
+  model::StructuralOptions so;
+  so.path = model::StructuralPathChoice::FullyImplicit;
+  BladeEquations eq(s.rotor, s.modes, s.basis, 8, so, {});
+  const int n = eq.size();
+  ASSERT_EQ(eq.extra_states(), 0);
+  ASSERT_EQ(eq.state_size(), 2 * n);
+  FlightState f;
+  f.controls = {0.12, 0.02, -0.05};
+  f.stream = {0.3, 0.01, 0.02, 0.04, 0.5, 0.1};
+  Eigen::VectorXd y(n), yd(n);
+  for (int k = 0; k < n; ++k) y[k] = 0.02 * std::cos(k + 1.0), yd[k] = 0.01 * std::sin(k + 2.0);
+  const double psi = 1.9;
+  const Eigen::VectorXd x = eq.state(y, yd);
+  const Eigen::VectorXd xd = eq.state_rate(x, psi, f);
+  EXPECT_EQ((xd.head(n) - yd).cwiseAbs().maxCoeff(), 0.0);
+  const Eigen::VectorXd R = eq.evaluate_state(x, xd, psi, f).residual;
+  EXPECT_LT(R.cwiseAbs().maxCoeff(), 1e-12);
+  // Jacobian against central differences of f.
+  const Eigen::MatrixXd J = eq.state_jacobian(x, psi, f);
+  const double h = 1e-6;
+  Eigen::MatrixXd Jfd(2 * n, 2 * n);
+  for (int j = 0; j < 2 * n; ++j) {
+    const Eigen::VectorXd d = Eigen::VectorXd::Unit(2 * n, j) * h;
+    Jfd.col(j) = (eq.state_rate(x + d, psi, f) - eq.state_rate(x - d, psi, f)) / (2 * h);
+  }
+  EXPECT_LT((J - Jfd).norm(), 1e-6 * Jfd.norm());
+  // On the equations: the linearization passes through the point.
+  const StateLinearization on = eq.linearize_state(x, xd, psi, f);
+  EXPECT_LT((on.A * x + on.b - xd).norm(), 1e-10 * xd.norm());
+  EXPECT_LT((on.rate(x) - xd).norm(), 1e-10 * xd.norm());
+  // Off the equations (another y''): the defect is -M^-1 R in the acceleration rows.
+  Eigen::VectorXd xd_off = xd;
+  xd_off.tail(n) += 0.05 * Eigen::VectorXd::Ones(n);
+  const StateLinearization off = eq.linearize_state(x, xd_off, psi, f);
+  const Eigen::VectorXd defect = off.A * x + off.b - xd_off;
+  const Eigen::VectorXd expected = -off.blade.M.partialPivLu().solve(off.blade.residual);
+  EXPECT_LT(defect.head(n).norm(), 1e-14);
+  EXPECT_LT((defect.tail(n) - expected).norm(), 1e-9 * expected.norm());
+  EXPECT_THROW(eq.state(y, yd, Eigen::VectorXd::Ones(1)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace imra::solve
 

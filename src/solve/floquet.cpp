@@ -1,103 +1,22 @@
 #include "solve/floquet.hpp"
 
-#include <cvode/cvode.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
-#include <sunmatrix/sunmatrix_dense.h>
-
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace imra::solve {
 
-namespace {
-
-struct ColumnProblem {
-  const PeriodicMatrix* A;
-  int n;
-  Eigen::MatrixXd work;
-};
-
-int rhs(sunrealtype psi, N_Vector x, N_Vector dx, void* user) {
-  auto* p = static_cast<ColumnProblem*>(user);
-  (*p->A)(psi, p->work);
-  Eigen::Map<const Eigen::VectorXd> xv(N_VGetArrayPointer(x), p->n);
-  Eigen::Map<Eigen::VectorXd> dv(N_VGetArrayPointer(dx), p->n);
-  dv.noalias() = p->work * xv;
-  return 0;
-}
-
-int jacobian(sunrealtype psi, N_Vector, N_Vector, SUNMatrix J, void* user, N_Vector, N_Vector, N_Vector) {
-  auto* p = static_cast<ColumnProblem*>(user);
-  (*p->A)(psi, p->work);
-  for (int j = 0; j < p->n; ++j) {
-    sunrealtype* col = SUNDenseMatrix_Column(J, j);
-    for (int i = 0; i < p->n; ++i) col[i] = p->work(i, j);
-  }
-  return 0;
-}
-
-// Integrates column j of Phi from 0 to T; returns the steps taken.
-long integrate_column(const PeriodicMatrix& A, int n, int j, const TransitionOptions& o, Eigen::MatrixXd& phi,
-                      std::string& error) {
-  SUNContext ctx = nullptr;
-  if (SUNContext_Create(nullptr, &ctx) != 0) {
-    error = "SUNContext_Create failed";
-    return 0;
-  }
-  N_Vector x = N_VNew_Serial(n, ctx);
-  for (int i = 0; i < n; ++i) NV_Ith_S(x, i) = i == j ? 1.0 : 0.0;
-  void* mem = CVodeCreate(CV_BDF, ctx);
-  SUNMatrix J = SUNDenseMatrix(n, n, ctx);
-  SUNLinearSolver LS = SUNLinSol_Dense(x, J, ctx);
-  ColumnProblem prob{&A, n, Eigen::MatrixXd::Zero(n, n)};
-  long steps = 0;
-  int flag = CVodeInit(mem, rhs, 0.0, x);
-  if (flag == CV_SUCCESS) flag = CVodeSStolerances(mem, o.relative_tolerance, o.absolute_tolerance);
-  if (flag == CV_SUCCESS) flag = CVodeSetUserData(mem, &prob);
-  if (flag == CV_SUCCESS) flag = CVodeSetLinearSolver(mem, LS, J);
-  if (flag == CV_SUCCESS) flag = CVodeSetJacFn(mem, jacobian);
-  if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(mem, o.max_steps);
-  if (flag == CV_SUCCESS) flag = CVodeSetStopTime(mem, o.period);
-  sunrealtype t = 0.0;
-  if (flag == CV_SUCCESS) flag = CVode(mem, o.period, x, &t, CV_NORMAL);
-  if (flag < 0) {
-    error = std::string("CVODE failed on column ") + std::to_string(j) + ": " + CVodeGetReturnFlagName(flag) +
-            " at psi = " + std::to_string(t);
-  } else {
-    for (int i = 0; i < n; ++i) phi(i, j) = NV_Ith_S(x, i);
-    CVodeGetNumSteps(mem, &steps);
-  }
-  SUNLinSolFree(LS);
-  SUNMatDestroy(J);
-  N_VDestroy(x);
-  CVodeFree(&mem);
-  SUNContext_Free(&ctx);
-  return steps;
-}
-
-}  // namespace
-
 TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const TransitionOptions& o) {
-  TransitionMatrix out;
-  out.phi = Eigen::MatrixXd::Zero(n, n);
-  std::vector<long> steps(static_cast<size_t>(n), 0);
-  std::vector<std::string> errors(static_cast<size_t>(n));
-  const int nt = std::max(1, std::min(o.threads, n));
-  auto worker = [&](int first) {
-    for (int j = first; j < n; j += nt)
-      steps[static_cast<size_t>(j)] = integrate_column(A, n, j, o, out.phi, errors[static_cast<size_t>(j)]);
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < nt; ++k) pool.emplace_back(worker, k);
-  worker(0);
-  for (auto& th : pool) th.join();
-  for (const auto& e : errors)
-    if (!e.empty()) throw SolverError("Floquet transition matrix: " + e);
-  for (long s : steps) out.steps += s;
-  return out;
+  OdeOptions ode;
+  ode.relative_tolerance = o.relative_tolerance;
+  ode.absolute_tolerance = o.absolute_tolerance;
+  ode.max_steps = o.max_steps;
+  TransitionHistory h;
+  try {
+    h = transition_history(A, n, {o.period}, ode, o.threads);
+  } catch (const SolverError& e) {
+    throw SolverError(std::string("Floquet ") + e.what());
+  }
+  return {h.phi.back(), h.steps};
 }
 
 std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::MatrixXd& phi, double period) {

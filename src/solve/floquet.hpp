@@ -1,25 +1,22 @@
 #pragma once
 // Floquet stability of a linear periodic system x' = A(psi) x with period T
 // (2 pi: one rotor revolution in psi = Omega t):
-//   the transition matrix Phi(T) (Phi' = A Phi, Phi(0) = I), integrated column by
-//   column with SUNDIALS CVODE (BDF, dense Newton with the exact Jacobian A) at
-//   tight tolerances, columns in parallel threads;
+//   the transition matrix Phi(T) (Phi' = A Phi, Phi(0) = I) by the transition-matrix
+//   integrator (solve/transition_matrix.hpp) at tight tolerances;
 //   its eigenvalues Lambda_k (characteristic multipliers) and the characteristic
 //   exponents eta_k = ln(Lambda_k) / T, per rev: Re = damping, Im = frequency
 //   modulo 1/rev (T = 2 pi), the integer ambiguity resolved by an estimate.
 // (doc/theory/floquet.md)
 #include <complex>
-#include <stdexcept>
-#include <functional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
-namespace imra::solve {
+#include "solve/solver_error.hpp"
+#include "solve/transition_matrix.hpp"
 
-// Fills A (n x n) at azimuth psi.
-using PeriodicMatrix = std::function<void(double psi, Eigen::MatrixXd& A)>;
+namespace imra::solve {
 
 struct TransitionOptions {
   double period = 6.283185307179586;
@@ -68,10 +65,5 @@ struct IdentifiedExponent {
 std::vector<IdentifiedExponent> identify_modes(const std::vector<CharacteristicExponent>& exponents,
                                                const std::vector<double>& mode_frequencies,
                                                double period = 6.283185307179586);
-
-class SolverError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 }  // namespace imra::solve

@@ -7,6 +7,7 @@
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/time_integration.hpp"
+#include "solve/harmonic_balance_trim.hpp"
 
 namespace imra::solve {
 
@@ -77,8 +78,7 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
       o.azimuths = rs.azimuths;
       o.tolerance = rs.tolerance;
       o.max_revolutions = rs.max_revolutions;
-      Eigen::VectorXd x0(2 * start.size());
-      x0 << start.y.col(0), start.yd.col(0);
+      const Eigen::VectorXd x0 = start.state(0);
       return time_integration(eq, f, o, &x0);
     }
   }

@@ -14,6 +14,7 @@
 #include "model/analysis_case.hpp"
 #include "solve/periodic_response.hpp"
 #include "solve/stability.hpp"
+#include "solve/harmonic_balance_trim.hpp"
 #include "solve/trim.hpp"
 
 namespace imra::solve {

@@ -10,7 +10,7 @@
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
-#include "solve/trim.hpp"
+#include "solve/harmonic_balance_trim.hpp"
 
 namespace imra::solve {
 namespace {
@@ -77,7 +77,7 @@ TEST(ForwardFlight, HoverExponentsAreTheConstantSystemEigenvalues) {
   BladeEquations eq(b.rotor, b.modes, b.basis, 8, {}, {});
   FlightState f;
   f.controls.theta0 = 0.14;
-  f.stream.lambda_induced = 0.04;
+  f.stream.inflow.lambda_induced = 0.04;
   const PeriodicResponse r = steady_response(eq, f);
   for (int j = 1; j < r.points(); ++j) EXPECT_LT((r.y.col(j) - r.y.col(0)).norm(), 1e-12);
   EXPECT_GT(r.y.norm(), 1e-3);  // coned and lagged: a nonlinear steady state
@@ -144,8 +144,8 @@ TEST(ForwardFlight, PropulsiveTrimBalancesWeightDragAndMoments) {
   EXPECT_NEAR(Mcg[0], 0.0, 1e-10);
   EXPECT_NEAR(Mcg[1], 0.0, 1e-10);
   const aero::FreeStream& s = tr.flight.stream;
-  const double lam = s.lambda_free + s.lambda_induced;
-  EXPECT_NEAR(s.lambda_induced, L.force[2] / (2 * std::sqrt(s.mu_x * s.mu_x + s.mu_y * s.mu_y + lam * lam)), 1e-10);
+  const double lam = s.inflow.lambda_free + s.inflow.lambda_induced;
+  EXPECT_NEAR(s.inflow.lambda_induced, L.force[2] / (2 * std::sqrt(s.mu_x * s.mu_x + s.mu_y * s.mu_y + lam * lam)), 1e-10);
   // Forward flight needs forward tilt and a nose-down cyclic.
   EXPECT_GT(a, 0.0);
   EXPECT_LT(tr.variables[2], 0.0);

@@ -5,13 +5,14 @@
 // particular solution x_p (x_p(0) = 0),
 //   x(0) = (I - Phi(2 pi))^-1 x_p(2 pi),   x(psi) = Phi(psi) x(0) + x_p(psi).
 // A and b are given at N uniform azimuths and interpolated trigonometrically
-// between them (fourier.hpp); the n + 1 columns [Phi | x_p] are integrated with
-// CVODE, in parallel threads. The monodromy Phi(2 pi) is returned too: it is
+// between them (fourier.hpp); the n + 1 columns [Phi | x_p] are the transition
+// matrix of the augmented system z = (x, 1), z' = [A b; 0 0] z
+// (solve/transition_matrix.hpp). The monodromy Phi(2 pi) is returned too: it is
 // the Floquet transition matrix of the linearized system.
 #include <Eigen/Dense>
 #include <vector>
 
-#include "solve/ode_integration.hpp"
+#include "solve/transition_matrix.hpp"
 
 namespace imra::solve {
 

@@ -23,8 +23,14 @@ struct PeriodicResponse {
   std::vector<IterationRecord> history;
   std::vector<double> psi;          // N uniform azimuths over one revolution
   Eigen::MatrixXd y, yd, ydd;       // n x N modal coordinates and their rates
+  Eigen::MatrixXd w, wd;            // extra states of the state form and their rates (none yet: 0 rows)
   int size() const { return static_cast<int>(y.rows()); }
   int points() const { return static_cast<int>(y.cols()); }
+  // The first-order state x = (y, y', w) at azimuth j and its rate x' = (y', y'', w')
+  // (BladeEquations, "first-order state form"), and the response set from them.
+  Eigen::VectorXd state(int j) const;
+  Eigen::VectorXd rate(int j) const;
+  void set_state(int j, const Eigen::VectorXd& x, const Eigen::VectorXd& xdot);
 };
 
 // The same response resampled at N uniform azimuths through its Fourier series

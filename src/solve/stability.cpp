@@ -114,7 +114,7 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
   o.relative_tolerance = rtol;
   o.absolute_tolerance = 1e-2 * rtol;
   const TransitionMatrix T = transition_matrix([&interp](double psi, Eigen::MatrixXd& M) { interp.evaluate(psi, M); },
-                                               2 * eq.size(), o);
+                                               eq.state_size(), o);
   Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(A.front().rows(), A.front().cols());
   for (const auto& a : A) A0 += a / static_cast<double>(A.size());
   StabilityResult s;

@@ -4,14 +4,14 @@
 
 #include "solve/fourier.hpp"
 #include "solve/linear_periodic.hpp"
-#include "solve/ode_integration.hpp"
+#include "solve/cvode_integrator.hpp"
 #include "solve/quasilinearization.hpp"
 
 namespace imra::solve {
 
 PeriodicResponse time_integration(const BladeEquations& eq, const FlightState& f, const TimeIntegrationOptions& o,
                                   const Eigen::VectorXd* start) {
-  const int n = eq.size(), N = o.azimuths;
+  const int n = eq.size(), ns = eq.state_size(), N = o.azimuths;
   PeriodicResponse r;
   r.method = "time integration";
   r.tolerance = o.tolerance;
@@ -21,35 +21,19 @@ PeriodicResponse time_integration(const BladeEquations& eq, const FlightState& f
   PeriodicResponse zero;
   zero.psi = r.psi;
   zero.y = Eigen::MatrixXd::Zero(n, N), zero.yd = zero.y, zero.ydd = zero.y;
+  zero.w = Eigen::MatrixXd::Zero(ns - 2 * n, N), zero.wd = zero.w;
   const std::vector<Eigen::MatrixXd> A0 = state_matrices(eq, f, zero);
-  const std::vector<Eigen::VectorXd> b0(static_cast<size_t>(N), Eigen::VectorXd::Zero(2 * n));
+  const std::vector<Eigen::VectorXd> b0(static_cast<size_t>(N), Eigen::VectorXd::Zero(ns));
   OdeOptions lo;
   lo.relative_tolerance = 1e-9;
   const Eigen::MatrixXd P = solve_linear_periodic(A0, b0, lo).monodromy;
-  const Eigen::PartialPivLU<Eigen::MatrixXd> chord(Eigen::MatrixXd::Identity(2 * n, 2 * n) - P);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> chord(Eigen::MatrixXd::Identity(ns, ns) - P);
 
+  // The state form x' = f(psi, x) with its Jacobian (BladeEquations).
   OdeProblem p;
-  p.size = 2 * n;
-  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-  p.rhs = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) {
-    const Eigen::VectorXd y = x.head(n), yd = x.tail(n);
-    Eigen::VectorXd R0;
-    const Eigen::MatrixXd M = eq.mass_matrix(y, yd, t, f, &R0);
-    dx.resize(2 * n);
-    dx.head(n) = yd;
-    dx.tail(n) = -M.partialPivLu().solve(R0);
-  };
-  p.jacobian = [&](double t, const Eigen::VectorXd& x, Eigen::MatrixXd& J) {
-    const Eigen::VectorXd y = x.head(n), yd = x.tail(n);
-    Eigen::VectorXd R0;
-    const Eigen::MatrixXd M = eq.mass_matrix(y, yd, t, f, &R0);
-    const Eigen::VectorXd ydd = -M.partialPivLu().solve(R0);
-    const BladeLinearization L = eq.linearize(y, yd, ydd, t, f);
-    J = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    J.topRightCorner(n, n).setIdentity();
-    J.bottomLeftCorner(n, n) = -L.M.partialPivLu().solve(L.K);
-    J.bottomRightCorner(n, n) = -L.M.partialPivLu().solve(L.C);
-  };
+  p.size = ns;
+  p.rhs = [&](double t, const Eigen::VectorXd& x, Eigen::VectorXd& dx) { dx = eq.state_rate(x, t, f); };
+  p.jacobian = [&](double t, const Eigen::VectorXd& x, Eigen::MatrixXd& J) { J = eq.state_jacobian(x, t, f); };
   OdeOptions ode;
   ode.stiff = false;  // Adams: the blade's modes are lightly damped oscillators, not stiff
   ode.relative_tolerance = o.ode_tolerance;
@@ -57,7 +41,7 @@ PeriodicResponse time_integration(const BladeEquations& eq, const FlightState& f
   std::vector<double> times;
   for (int j = 1; j <= N; ++j) times.push_back(kTwoPi * j / N);
 
-  Eigen::VectorXd x0 = start && start->size() == 2 * n ? *start : Eigen::VectorXd::Zero(2 * n);
+  Eigen::VectorXd x0 = start && start->size() == ns ? *start : Eigen::VectorXd::Zero(ns);
   for (int rev = 1; rev <= o.max_revolutions; ++rev) {
     const OdeSolution s = integrate_ode(p, 0.0, x0, times, ode);
     const Eigen::VectorXd gap = s.states.back() - x0;
@@ -67,11 +51,7 @@ PeriodicResponse time_integration(const BladeEquations& eq, const FlightState& f
       r.y.resize(n, N), r.yd.resize(n, N), r.ydd.resize(n, N);
       for (int j = 0; j < N; ++j) {
         const Eigen::VectorXd& x = j == 0 ? x0 : s.states[static_cast<size_t>(j - 1)];
-        r.y.col(j) = x.head(n);
-        r.yd.col(j) = x.tail(n);
-        Eigen::VectorXd R0;
-        const Eigen::MatrixXd M = eq.mass_matrix(r.y.col(j), r.yd.col(j), r.psi[static_cast<size_t>(j)], f, &R0);
-        r.ydd.col(j) = -M.partialPivLu().solve(R0);
+        r.set_state(j, x, eq.state_rate(x, r.psi[static_cast<size_t>(j)], f));
       }
       r.converged = true;
       return r;

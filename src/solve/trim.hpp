@@ -1,11 +1,7 @@
 #pragma once
-// Trim of the rotor with its periodic response (doc/theory/trim.md): the
-// unknowns are the harmonic-balance coefficients of the modal response and the
-// trim variables; the residuals are the harmonic-balance residuals (the
-// Fourier components of R over one revolution) and the trim equations, and
-// Ceres solves them together (coupled trim), with the exact Jacobian of the
-// response part (AD linearizations at the collocation azimuths) and forward
-// differences in the few trim variables.
+// The trim variables and trim equations of the rotor (doc/theory/trim.md); the
+// coupled harmonic-balance trim that solves them with the periodic response is
+// solve/harmonic_balance_trim.hpp.
 //   propulsive   (theta0, theta1c, theta1s, alpha_s, phi_s, lambda_i):
 //                force equilibrium with the weight and the fuselage drag
 //                1/2 mu^2 f/A, pitch and roll moments about the c.g., Glauert inflow
@@ -47,39 +43,5 @@ class TrimProblem {
   std::vector<std::string> names_, residual_names_;
   Eigen::VectorXd start_;
 };
-
-struct TrimIteration {
-  int iteration = 0;
-  double cost = 0.0, gradient = 0.0, step = 0.0;
-};
-
-struct TrimResult {
-  bool converged = false;
-  std::string message;               // Ceres' and IMRA's termination report
-  std::vector<TrimIteration> history;
-  Eigen::VectorXd variables, residuals;
-  FlightState flight;
-  PeriodicResponse response;         // at the harmonic-balance collocation azimuths
-  Eigen::MatrixXd coefficients;      // n x (2H+1) harmonics of the modal coordinates
-  RotorLoads loads;
-  double response_residual = 0.0;    // max |Fourier component of R|
-  double trim_residual = 0.0;        // max |trim residual|
-  // d(trim residuals)/d(trim variables) with the response following (the Schur
-  // complement of the coupled Jacobian at the solution): for trim corrections.
-  Eigen::MatrixXd reduced_jacobian;
-};
-
-struct HarmonicBalanceOptions {
-  int harmonics = 6;
-  int azimuths = 0;          // collocation points (0: 4 H)
-  double tolerance = 1e-8;   // response and trim residuals
-  int max_iterations = 60;
-};
-
-// `start`: coefficients (n x (2H+1)) and trim variables to start from (a
-// previous sweep point); empty: zero response and the problem's guess.
-TrimResult trim_harmonic_balance(const BladeEquations& eq, const TrimProblem& trim, const HarmonicBalanceOptions& o,
-                                 const Eigen::MatrixXd* start_coefficients = nullptr,
-                                 const Eigen::VectorXd* start_variables = nullptr);
 
 }  // namespace imra::solve

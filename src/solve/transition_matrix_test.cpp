@@ -1,0 +1,81 @@
+#include "solve/transition_matrix.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solve/parallel_for.hpp"
+#include "solve/solver_error.hpp"
+
+namespace imra::solve {
+
+namespace {
+// Undamped oscillator x'' + w^2 x = 0 as x' = A x: Phi(t) = [cos wt, sin wt / w; -w sin wt, cos wt].
+PeriodicMatrix oscillator(double w) {
+  return [w](double, Eigen::MatrixXd& A) {
+    A.resize(2, 2);
+    A << 0.0, 1.0, -w * w, 0.0;
+  };
+}
+}  // namespace
+
+// The closed form at every requested azimuth.
+TEST(TransitionMatrix, OscillatorMatchesClosedForm) {
+  const double w = 1.3;
+  std::vector<double> t;
+  for (int k = 1; k <= 8; ++k) t.push_back(2 * std::numbers::pi * k / 8);
+  OdeOptions o;
+  o.relative_tolerance = 1e-11;
+  o.absolute_tolerance = 1e-13;
+  const TransitionHistory h = transition_history(oscillator(w), 2, t, o, 2);
+  ASSERT_EQ(h.phi.size(), t.size());
+  EXPECT_GT(h.steps, 0);
+  for (size_t k = 0; k < t.size(); ++k) {
+    Eigen::Matrix2d ref;
+    ref << std::cos(w * t[k]), std::sin(w * t[k]) / w, -w * std::sin(w * t[k]), std::cos(w * t[k]);
+    EXPECT_LT((h.phi[k] - ref).cwiseAbs().maxCoeff(), 1e-8) << "t = " << t[k];
+  }
+}
+
+// Parallel columns give the same numbers as one thread, bit for bit.
+TEST(TransitionMatrix, ThreadsDoNotChangeTheResult) {
+  const PeriodicMatrix A = [](double psi, Eigen::MatrixXd& M) {
+    M.resize(3, 3);
+    M << -0.1, 1.0, 0.2 * std::sin(psi), -1.5 - 0.3 * std::cos(psi), -0.05, 0.0, 0.1, 0.0, -0.2;
+  };
+  const std::vector<double> t{1.0, 2.0 * std::numbers::pi};
+  const TransitionHistory one = transition_history(A, 3, t, {}, 1), three = transition_history(A, 3, t, {}, 3);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_EQ((one.phi[k] - three.phi[k]).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_EQ(one.steps, three.steps);
+}
+
+// A CVODE failure names the column (here: too few steps allowed).
+TEST(TransitionMatrix, FailureNamesTheColumn) {
+  OdeOptions o;
+  o.max_steps = 3;
+  try {
+    transition_history(oscillator(20.0), 2, {2 * std::numbers::pi}, o, 1);
+    FAIL() << "expected a SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("column 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("CV_TOO_MUCH_WORK"), std::string::npos) << e.what();
+  }
+}
+
+// parallel_for visits every index once and rethrows the lowest failing index's exception.
+TEST(ParallelFor, EveryIndexOnceAndFirstErrorRethrown) {
+  std::vector<int> seen(17, 0);
+  parallel_for(17, 4, [&](int i) { ++seen[static_cast<size_t>(i)]; });
+  for (int s : seen) EXPECT_EQ(s, 1);
+  try {
+    parallel_for(10, 3, [](int i) {
+      if (i == 4 || i == 7) throw std::runtime_error("index " + std::to_string(i));
+    });
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "index 4");
+  }
+}
+
+}  // namespace imra::solve
