@@ -1,4 +1,4 @@
-# Layers, arrows one way: deck -> model <- fem <- (solve, report); app drives them.
+# Layers, arrows one way (doc/architecture.md): deck -> model <- fem <- (solve, report) <- figures; app drives them.
 add_library(imra_core
   deck/source_location.cpp
   deck/diagnostics.cpp
@@ -49,13 +49,23 @@ add_library(imra_core
   report/atomic_file.cpp
   report/listing.cpp
   report/results_json.cpp
-  report/run_case.cpp
   report/forward_flight_report.cpp
 )
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(imra_core PUBLIC imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
                       SUNDIALS::sunmatrixdense_shared)
+
+# The application layer: the run driver (deck -> model -> solvers -> outputs)
+# and the exit codes; used by the imra command, the validation harness and tests.
+add_library(imra_app app/run_case.cpp)
+target_link_libraries(imra_app PUBLIC imra_core)
+
+# Readers of the validation cases (validation/cases/*/case.txt) and the reference
+# tables (reference/*.csv): the harness and the figures read them alike.
+add_library(imra_validation validation/reference_table.cpp validation/validation_case.cpp)
+target_include_directories(imra_validation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(imra_validation PUBLIC cxx_std_20)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plot/CMakeLists.txt)
   add_subdirectory(plot)
@@ -67,7 +77,7 @@ if(IMRA_WITH_FIGURES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/figures/CMakeLists.t
 endif()
 
 add_executable(imra app/main.cpp)
-target_link_libraries(imra PRIVATE imra_core)
+target_link_libraries(imra PRIVATE imra_app)
 if(TARGET imra_figures)
   target_link_libraries(imra PRIVATE imra_figures)
   target_compile_definitions(imra PRIVATE IMRA_HAVE_FIGURES=1)
@@ -83,8 +93,9 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/solve/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/aero/*_test.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
-target_link_libraries(imra_unit_tests PRIVATE imra_core GTest::gtest_main)
+target_link_libraries(imra_unit_tests PRIVATE imra_app GTest::gtest_main)
 target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(imra_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -2,10 +2,8 @@
 # bad decks that must fail with the expected diagnostics.
 add_executable(imra-validate
   harness/validate_main.cpp
-  harness/validation_case.cpp
-  harness/reference_table.cpp
   harness/quantity_path.cpp)
-target_link_libraries(imra-validate PRIVATE imra_core)
+target_link_libraries(imra-validate PRIVATE imra_app imra_validation)
 
 set(IMRA_VALIDATION_OUT ${CMAKE_BINARY_DIR}/validation)
 

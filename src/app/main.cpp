@@ -14,7 +14,7 @@
 
 #include "deck/card_docs.hpp"
 #include "imra_config.hpp"
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 #if IMRA_HAVE_FIGURES
 #include "figures/figure_output.hpp"
 #include "figures/figure_spec.hpp"
@@ -22,6 +22,20 @@
 #endif
 
 namespace {
+
+#if IMRA_HAVE_FIGURES
+// The figures' outcome as the command's exit code (app/exit_codes.hpp).
+int exit_code(imra::figures::FigureOutcome o) {
+  using imra::figures::FigureOutcome;
+  switch (o) {
+    case FigureOutcome::Written: return imra::app::kExitOk;
+    case FigureOutcome::InputError: return imra::app::kExitInputError;
+    case FigureOutcome::OutputError: return imra::app::kExitOutputError;
+    case FigureOutcome::FigureFailed: return imra::app::kExitFigureError;
+  }
+  return imra::app::kExitInternal;
+}
+#endif
 
 int usage(std::ostream& os, int code) {
   os << "usage: imra run DECK [-o OUTDIR]\n"
@@ -38,9 +52,9 @@ int usage(std::ostream& os, int code) {
 // After the listing and results are written: the figures of the deck's PLOT cards.
 int render_figures(const imra::report::CaseResults& r, const std::string& out_dir, std::ostream& out,
                    std::ostream& err) {
-  if (r.analysis.plots.empty()) return imra::report::kExitOk;
+  if (r.analysis.plots.empty()) return imra::app::kExitOk;
 #if IMRA_HAVE_FIGURES
-  return imra::figures::render_plot_requests(imra::report::results_json(r), r.analysis.plots, out_dir, out, err);
+  return exit_code(imra::figures::render_plot_requests(imra::report::results_json(r), r.analysis.plots, out_dir, out, err));
 #else
   (void)out;
   (void)out_dir;
@@ -55,32 +69,32 @@ int main(int argc, char** argv) {
   using namespace imra;
   std::vector<std::string> a(argv + 1, argv + argc);
   try {
-    if (a.empty()) return usage(std::cerr, report::kExitUsage);
+    if (a.empty()) return usage(std::cerr, app::kExitUsage);
     if (a[0] == "--version" || a[0] == "-V") {
       std::cout << "imra " << config::version << "\n";
-      return report::kExitOk;
+      return app::kExitOk;
     }
-    if (a[0] == "--help" || a[0] == "-h" || a[0] == "help") return usage(std::cout, report::kExitOk);
+    if (a[0] == "--help" || a[0] == "-h" || a[0] == "help") return usage(std::cout, app::kExitOk);
     if (a[0] == "cards") {
       if (a.size() == 1) std::cout << deck::cards_text();
       else if (a[1] == "--markdown") std::cout << deck::cards_markdown();
       else if (a[1] == "--template") std::cout << deck::deck_template();
-      else return usage(std::cerr, report::kExitUsage);
-      return report::kExitOk;
+      else return usage(std::cerr, app::kExitUsage);
+      return app::kExitOk;
     }
     if (a[0] == "check") {
-      if (a.size() != 2) return usage(std::cerr, report::kExitUsage);
-      return report::run_deck(a[1], ".", true, std::cout, std::cerr);
+      if (a.size() != 2) return usage(std::cerr, app::kExitUsage);
+      return app::run_deck(a[1], ".", true, std::cout, std::cerr);
     }
     if (a[0] == "run") {
       std::string deck, out = ".";
       for (size_t i = 1; i < a.size(); ++i) {
         if (a[i] == "-o" && i + 1 < a.size()) out = a[++i];
         else if (deck.empty() && !a[i].empty() && a[i][0] != '-') deck = a[i];
-        else return usage(std::cerr, report::kExitUsage);
+        else return usage(std::cerr, app::kExitUsage);
       }
-      if (deck.empty()) return usage(std::cerr, report::kExitUsage);
-      return report::run_deck(deck, out, false, std::cout, std::cerr, render_figures);
+      if (deck.empty()) return usage(std::cerr, app::kExitUsage);
+      return app::run_deck(deck, out, false, std::cout, std::cerr, render_figures);
     }
     if (a[0] == "plot") {
       std::vector<std::string> specs;
@@ -89,24 +103,24 @@ int main(int argc, char** argv) {
         if (a[i] == "-o" && i + 1 < a.size()) out = a[++i];
         else if (a[i] == "--results-dir" && i + 1 < a.size()) results_dir = a[++i];
         else if (!a[i].empty() && a[i][0] != '-') specs.push_back(a[i]);
-        else return usage(std::cerr, report::kExitUsage);
+        else return usage(std::cerr, app::kExitUsage);
       }
-      if (specs.empty()) return usage(std::cerr, report::kExitUsage);
+      if (specs.empty()) return usage(std::cerr, app::kExitUsage);
 #if IMRA_HAVE_FIGURES
       // Each specification on its own: one that fails writes nothing; the exit code is the largest.
-      int rc = report::kExitOk;
+      int rc = app::kExitOk;
       for (const auto& spec : specs)
-        rc = std::max(rc, figures::plot_spec(spec, {out, results_dir}, std::cout, std::cerr));
+        rc = std::max(rc, exit_code(figures::plot_spec(spec, {out, results_dir}, std::cout, std::cerr)));
       return rc;
 #else
       std::cerr << "imra: this build has no figure support (src/figures)\n";
-      return 5;
+      return app::kExitFigureError;
 #endif
     }
     std::cerr << "imra: unknown command '" << a[0] << "'\n";
-    return usage(std::cerr, report::kExitUsage);
+    return usage(std::cerr, app::kExitUsage);
   } catch (const std::exception& e) {
     std::cerr << "imra: internal error: " << e.what() << "\n";
-    return report::kExitInternal;
+    return app::kExitInternal;
   }
 }

@@ -19,22 +19,19 @@ add_library(imra_figures STATIC
   root_locus.cpp
   figure_output.cpp
   figure_spec.cpp
-  # The validation harness's readers of case.txt and reference/*.csv, so that a
-  # VALID figure reads a case exactly as imra-validate does.
-  ${IMRA_FIGURES_REPO_ROOT}/validation/harness/validation_case.cpp
-  ${IMRA_FIGURES_REPO_ROOT}/validation/harness/reference_table.cpp
 )
 # Code includes "figures/<name>.hpp": the include root is src/.
 target_include_directories(imra_figures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_include_directories(imra_figures PRIVATE ${IMRA_FIGURES_REPO_ROOT}/validation/harness)
 target_compile_features(imra_figures PUBLIC cxx_std_20)
 # imra_structure (defined later in src/CMakeLists.txt): the box geometry and the shear-law table reader.
-target_link_libraries(imra_figures PUBLIC imra_core imra_plot imra_structure)
+# imra_validation: the readers of case.txt and reference/*.csv, so that a VALID
+# figure reads a case exactly as imra-validate does.
+target_link_libraries(imra_figures PUBLIC imra_core imra_plot imra_structure imra_validation)
 
 find_package(PNG REQUIRED)  # the tests read the PNG text chunks back
 file(GLOB IMRA_FIGURES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(imra_figures_tests ${IMRA_FIGURES_TESTS})
-target_link_libraries(imra_figures_tests PRIVATE imra_figures PNG::PNG GTest::gtest_main)
+target_link_libraries(imra_figures_tests PRIVATE imra_figures imra_app PNG::PNG GTest::gtest_main)
 target_compile_definitions(imra_figures_tests PRIVATE
   IMRA_SOURCE_DIR="${IMRA_FIGURES_REPO_ROOT}"
   IMRA_EXE="$<TARGET_FILE:imra>")

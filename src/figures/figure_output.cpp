@@ -14,17 +14,17 @@ std::string figure_failure(const std::string& file, const std::string& source, c
   return "imra: figure " + file + " (" + source + "): " + why + "; no image written";
 }
 
-int write_figure(const FigureJob& job, const std::string& out_dir, std::ostream& out, std::ostream& err) {
+FigureOutcome write_figure(const FigureJob& job, const std::string& out_dir, std::ostream& out, std::ostream& err) {
   const std::string path = (std::filesystem::path(out_dir) / job.file).string();
   try {
     plot::render_png(job.figure, path, job.metadata);
   } catch (const std::exception& e) {
     err << figure_failure(path, job.source, e.what()) << "\n";
-    return kExitFigureError;
+    return FigureOutcome::FigureFailed;
   }
   out << "  wrote " << path << "\n";
   for (const auto& n : job.notes) out << "    not drawn (not converged): " << n << "\n";
-  return 0;
+  return FigureOutcome::Written;
 }
 
 void add_not_drawn_metadata(FigureJob& job) {
@@ -73,9 +73,9 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
   return job;
 }
 
-int render_plot_requests(const nlohmann::json& results, const std::vector<model::PlotRequest>& requests,
+FigureOutcome render_plot_requests(const nlohmann::json& results, const std::vector<model::PlotRequest>& requests,
                          const std::string& out_dir, std::ostream& out, std::ostream& err) {
-  int rc = 0;
+  FigureOutcome rc = FigureOutcome::Written;
   for (const auto& req : requests) {
     FigureJob job;
     try {
@@ -84,10 +84,10 @@ int render_plot_requests(const nlohmann::json& results, const std::vector<model:
       err << figure_failure((std::filesystem::path(out_dir) / req.file).string(),
                             "PLOT " + req.kind + " at " + req.where, e.what())
           << "\n";
-      rc = kExitFigureError;
+      rc = FigureOutcome::FigureFailed;
       continue;
     }
-    if (write_figure(job, out_dir, out, err) != 0) rc = kExitFigureError;
+    rc = worse(rc, write_figure(job, out_dir, out, err));
   }
   return rc;
 }

@@ -1,5 +1,4 @@
 #pragma once
-#include "report/run_case.hpp"
 // Rendering figures to files: one FigureJob per PNG, and the hook `imra run`
 // uses to render the figures its PLOT cards request.
 #include <nlohmann/json.hpp>
@@ -13,10 +12,19 @@
 
 namespace imra::figures {
 
-// Exit code of `imra run` / `imra plot` when a figure could not be made (bad
-// or missing data in a results file, missing font, OSMesa or PNG failure).
-// The message names the figure; no image is left behind.
-inline constexpr int kExitFigureError = report::kExitFigureError;  // the one exit-code table: report/run_case.hpp
+// What became of a figure request. The application maps it to its exit code
+// (app/exit_codes.hpp: FigureFailed is kExitFigureError); the figures layer
+// knows no exit codes. FigureFailed: bad or missing data in a results file,
+// missing font, OSMesa or PNG failure; the message names the figure and no
+// image is left behind.
+enum class FigureOutcome {
+  Written = 0,
+  InputError,   // the specification or a file it names has errors (all reported, nothing written)
+  OutputError,  // the output folder cannot be made
+  FigureFailed,
+};
+// The worse of two outcomes (for a run that makes several figures).
+inline FigureOutcome worse(FigureOutcome a, FigureOutcome b) { return a > b ? a : b; }
 
 struct FigureJob {
   std::string file;    // output file name, in the output folder
@@ -34,8 +42,8 @@ std::string figure_failure(const std::string& file, const std::string& source, c
 void add_not_drawn_metadata(FigureJob& job);
 
 // Renders the job into out_dir/file (atomically: a failed render leaves no file).
-// Returns 0, or kExitFigureError after printing the reason to err.
-int write_figure(const FigureJob& job, const std::string& out_dir, std::ostream& out, std::ostream& err);
+// Returns Written, or FigureFailed after printing the reason to err.
+FigureOutcome write_figure(const FigureJob& job, const std::string& out_dir, std::ostream& out, std::ostream& err);
 
 // Builds the figure a PLOT request asks for from a results file (the JSON of
 // report::results_json); throws FigureError or plot::Error. TIPRESP draws the
@@ -43,8 +51,8 @@ int write_figure(const FigureJob& job, const std::string& out_dir, std::ostream&
 FigureJob plot_request_job(const nlohmann::json& results, const model::PlotRequest& req);
 
 // The `imra run` hook: renders every request into out_dir; a failure is reported
-// and the other figures are still made. Returns 0 or kExitFigureError.
-int render_plot_requests(const nlohmann::json& results, const std::vector<model::PlotRequest>& requests,
+// and the other figures are still made. Returns Written or FigureFailed.
+FigureOutcome render_plot_requests(const nlohmann::json& results, const std::vector<model::PlotRequest>& requests,
                          const std::string& out_dir, std::ostream& out, std::ostream& err);
 
 }  // namespace imra::figures

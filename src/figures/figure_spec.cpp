@@ -333,7 +333,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   return job;
 }
 
-int plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ostream& out, std::ostream& err) {
+FigureOutcome plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ostream& out, std::ostream& err) {
   Diagnostics diag;
   std::optional<FigureJob> job;
   try {
@@ -341,19 +341,19 @@ int plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ost
   } catch (const std::exception& e) {
     diag.print(err);
     err << e.what() << "\n";
-    return kExitFigureError;
+    return FigureOutcome::FigureFailed;
   }
   if (!job) {
     diag.print(err);
     err << "imra: " << spec_path << ": figure specification has errors; no figure was written\n";
-    return 1;
+    return FigureOutcome::InputError;
   }
   if (diag.warning_count()) diag.print(err);
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
   if (ec) {
     err << "imra: cannot create output folder " << opt.out_dir << ": " << ec.message() << "\n";
-    return 4;
+    return FigureOutcome::OutputError;
   }
   return write_figure(*job, opt.out_dir, out, err);
 }

@@ -26,9 +26,9 @@ struct PlotSpecOptions {
 std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const PlotSpecOptions& opt,
                                         deck::Diagnostics& diag);
 
-// `imra plot SPEC`: 0 written; 1 the specification or a file it names has
-// errors (all reported, nothing written); 4 the output folder cannot be made;
-// kExitFigureError the figure could not be made or written.
-int plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ostream& out, std::ostream& err);
+// `imra plot SPEC`: Written; InputError the specification or a file it names
+// has errors (all reported, nothing written); OutputError the output folder
+// cannot be made; FigureFailed the figure could not be made or written.
+FigureOutcome plot_spec(const std::string& spec_path, const PlotSpecOptions& opt, std::ostream& out, std::ostream& err);
 
 }  // namespace imra::figures

@@ -169,8 +169,8 @@ TEST(FigureSpec, WrittenPngCarriesTheTextChunksAndIsDeterministic) {
   SpecFolder f;
   const std::string spec = f.spec("fan.spec", "FIGURE, FAN, , 600, 400\nRESULTS, fixture.json\nENDDATA\n");
   std::ostringstream out, err;
-  ASSERT_EQ(plot_spec(spec, {f.dir / "a", ""}, out, err), 0) << err.str();
-  ASSERT_EQ(plot_spec(spec, {f.dir / "b", ""}, out, err), 0) << err.str();
+  ASSERT_EQ(plot_spec(spec, {f.dir / "a", ""}, out, err), FigureOutcome::Written) << err.str();
+  ASSERT_EQ(plot_spec(spec, {f.dir / "b", ""}, out, err), FigureOutcome::Written) << err.str();
   const std::string a = f.dir / "a/fan.png", b = f.dir / "b/fan.png";
   EXPECT_EQ(test::slurp(a), test::slurp(b));
   const test::Png png = test::read_png(a);
@@ -191,7 +191,7 @@ TEST(FigureSpec, DataThatCannotBeDrawnFailsNamingTheFigure) {
   test::write_text(f.dir / "nofan.json", j.dump());
   const std::string spec = f.spec("fan.spec", "FIGURE  FAN\nRESULTS, nofan.json\nENDDATA\n");
   std::ostringstream out, err;
-  EXPECT_EQ(plot_spec(spec, {f.dir / "out", ""}, out, err), kExitFigureError);
+  EXPECT_EQ(plot_spec(spec, {f.dir / "out", ""}, out, err), FigureOutcome::FigureFailed);
   EXPECT_NE(err.str().find("imra: figure " + (fs::path(f.dir / "out") / "fan.png").string() + " (FIGURE FAN at " +
                            spec + ":1:1): "),
             std::string::npos)
@@ -257,7 +257,7 @@ TEST(FigureSpec, DampingSpecWithModeAndNotDrawnPoints) {
   std::map<std::string, std::string> meta(job->metadata.text.begin(), job->metadata.text.end());
   EXPECT_EQ(meta["not-drawn"], "plus, \\mu = 0.4 (trim failed)");
   std::ostringstream out, err;
-  ASSERT_EQ(plot_spec(spec, {f.dir / "out", ""}, out, err), 0) << err.str();
+  ASSERT_EQ(plot_spec(spec, {f.dir / "out", ""}, out, err), FigureOutcome::Written) << err.str();
   EXPECT_NE(out.str().find("not drawn (not converged): plus, \\mu = 0.4 (trim failed)"), std::string::npos)
       << out.str();
   EXPECT_EQ(test::read_png(f.dir / "out/damp.png").get("not-drawn"), "plus, \\mu = 0.4 (trim failed)");
@@ -300,11 +300,11 @@ TEST(FigureSpec, MissingForwardFlightMembersFailNamingMemberAndFile) {
   const std::string damp = f.spec("damp.spec", "FIGURE  DAMPING\nRESULTS, fixture.json\nENDDATA\n");
   const std::string file = (f.dir.path() / "fixture.json").lexically_normal().string();
   std::ostringstream out, err;
-  EXPECT_EQ(plot_spec(tip, {f.dir / "out", ""}, out, err), kExitFigureError);
+  EXPECT_EQ(plot_spec(tip, {f.dir / "out", ""}, out, err), FigureOutcome::FigureFailed);
   EXPECT_NE(err.str().find("(FIGURE TIPRESP at " + tip + ":1:1): " + file + ": no 'response' member"),
             std::string::npos)
       << err.str();
-  EXPECT_EQ(plot_spec(damp, {f.dir / "out", ""}, out, err), kExitFigureError);
+  EXPECT_EQ(plot_spec(damp, {f.dir / "out", ""}, out, err), FigureOutcome::FigureFailed);
   EXPECT_NE(err.str().find("(FIGURE DAMPING at " + damp + ":1:1): " + file + ": no 'sweep' member"), std::string::npos)
       << err.str();
   EXPECT_FALSE(fs::exists(f.dir / "out/tip.png"));
@@ -324,7 +324,7 @@ TEST(FigureSpec, ExampleSpecsRender) {
     ASSERT_TRUE(job) << e.path() << ": " << diagnostics_text(diag);
     EXPECT_EQ(diag.warning_count(), 0u) << e.path() << ": " << diagnostics_text(diag);
     std::ostringstream o, err;
-    EXPECT_EQ(write_figure(*job, out.path().string(), o, err), 0) << err.str();
+    EXPECT_EQ(write_figure(*job, out.path().string(), o, err), FigureOutcome::Written) << err.str();
   }
   EXPECT_EQ(n, 3);
 }

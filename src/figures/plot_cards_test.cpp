@@ -9,7 +9,7 @@
 #include "deck/plot_request_builder.hpp"
 #include "figures/figure_output.hpp"
 #include "figures/test_support.hpp"
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 namespace imra::figures {
 namespace {
@@ -26,7 +26,7 @@ TEST(PlotCards, RequestsFromTheDeck) {
   test::write_text(path,
                    deck_text("FANPLOT 0.0     1.2     4\nPLOT    FAN\nPLOT, MODES, my_modes.png, 800, 900, ALL\n"));
   std::ostringstream err;
-  auto loaded = report::load_case(path, err);
+  auto loaded = app::load_case(path, err);
   ASSERT_TRUE(loaded) << err.str();
   const auto& plots = loaded->second.plots;
   ASSERT_EQ(plots.size(), 2u);
@@ -50,7 +50,7 @@ TEST(PlotCards, ErrorsWithFileLineColumn) {
                                    "PLOT    MODES                   100\n"  // height out of range
                                    "FIGURE  FAN\n"));                       // a figure-spec card in a deck
   std::ostringstream err;
-  EXPECT_FALSE(report::load_case(path, err));
+  EXPECT_FALSE(app::load_case(path, err));
   const std::string e = err.str();
   const auto at = [&](int line, int col) { return test::error_at(path, line, col); };
   const int l = kFirstExtraLine;
@@ -73,7 +73,7 @@ TEST(PlotCards, CrossCardErrors) {
                                    "PLOT, MODES, same.png\n"
                                    "PLOT, MODES, SAME.png\n"));
   std::ostringstream err;
-  EXPECT_FALSE(report::load_case(path, err));
+  EXPECT_FALSE(app::load_case(path, err));
   const std::string e = err.str();
   const auto at = [&](int line, int col) { return test::error_at(path, line, col); };
   const int l = kFirstExtraLine;
@@ -94,7 +94,7 @@ TEST(PlotCards, ForwardFlightKinds) {
   test::write_text(path, deck_text("PLOT    TIPRESP\n"
                                    "PLOT, TIPRESP, tip2.png, 800, 600, , LAG1\n"));
   std::ostringstream err;
-  auto loaded = report::load_case(path, err);
+  auto loaded = app::load_case(path, err);
   ASSERT_TRUE(loaded) << err.str();
   const auto& plots = loaded->second.plots;
   ASSERT_EQ(plots.size(), 2u);
@@ -117,7 +117,7 @@ TEST(PlotCards, DampingAndRootLocusNeedASweep) {
                                    "PLOT, ROOTLOC, locus.png\n"
                                    "PLOT, DAMPING, d2.png, , , , WOBBLE1\n"));
   std::ostringstream err;
-  EXPECT_FALSE(report::load_case(path, err));
+  EXPECT_FALSE(app::load_case(path, err));
   const std::string e = err.str();
   const auto at = [&](int line, int col) { return test::error_at(path, line, col); };
   const int l = kFirstExtraLine;
@@ -153,7 +153,7 @@ TEST(PlotCards, RequestJobsForTheForwardFlightKinds) {
   // A hover run has neither member: each figure fails on its own, naming the member.
   test::TempDir t;
   std::ostringstream out, err;
-  EXPECT_EQ(render_plot_requests(test::fixture_results(), {tip, loc}, t.path().string(), out, err), kExitFigureError);
+  EXPECT_EQ(render_plot_requests(test::fixture_results(), {tip, loc}, t.path().string(), out, err), FigureOutcome::FigureFailed);
   EXPECT_NE(err.str().find("(PLOT TIPRESP at d.deck:12:1): results of case fixture: no 'response' member"),
             std::string::npos)
       << err.str();

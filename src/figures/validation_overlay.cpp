@@ -6,8 +6,8 @@
 #include <regex>
 
 #include "plot/style.hpp"
-#include "reference_table.hpp"  // validation/harness
-#include "validation_case.hpp"  // validation/harness
+#include "validation/reference_table.hpp"
+#include "validation/validation_case.hpp"
 
 namespace imra::figures {
 

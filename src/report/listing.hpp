@@ -5,7 +5,7 @@
 #include <string>
 
 #include "deck/diagnostics.hpp"
-#include "report/run_case.hpp"
+#include "report/case_results.hpp"
 
 namespace imra::report {
 

@@ -2,7 +2,7 @@
 // The machine-readable results file <case>.json (schema: doc/results-schema.md).
 #include <nlohmann/json.hpp>
 
-#include "report/run_case.hpp"
+#include "report/case_results.hpp"
 
 namespace imra::report {
 

@@ -13,10 +13,10 @@
 #include <sstream>
 
 #include "quantity_path.hpp"
-#include "reference_table.hpp"
+#include "validation/reference_table.hpp"
 #include "report/results_json.hpp"
-#include "report/run_case.hpp"
-#include "validation_case.hpp"
+#include "app/run_case.hpp"
+#include "validation/validation_case.hpp"
 
 namespace {
 
@@ -35,10 +35,10 @@ struct Row {
 
 nlohmann::json solve_deck(const std::string& deck, int n_elements_override = 0) {
   std::ostringstream err;
-  auto loaded = report::load_case(deck, err);
+  auto loaded = app::load_case(deck, err);
   if (!loaded) throw std::runtime_error("deck " + deck + " has errors:\n" + err.str());
   if (n_elements_override > 0) loaded->second.n_elements = n_elements_override;
-  return report::results_json(report::solve_case(std::move(loaded->first), std::move(loaded->second)));
+  return report::results_json(app::solve_case(std::move(loaded->first), std::move(loaded->second)));
 }
 
 bool within(double computed, double ref, const Tolerance& t) {

@@ -1,4 +1,4 @@
-#include "reference_table.hpp"
+#include "validation/reference_table.hpp"
 
 #include <fstream>
 #include <sstream>

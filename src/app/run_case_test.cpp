@@ -1,4 +1,4 @@
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,11 @@
 #include "report/atomic_file.hpp"
 #include "report/results_json.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::kResultsSchema;
+using report::results_json;
+using report::write_file_atomically;
 
 namespace {
 namespace fs = std::filesystem;
@@ -100,4 +104,4 @@ TEST(AtomicFile, FailureLeavesNothing) {
   EXPECT_EQ(files, 1);  // no temporaries left
 }
 
-}  // namespace imra::report
+}  // namespace imra::app

@@ -1,4 +1,4 @@
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 #include "report/forward_flight_report.hpp"
 
@@ -11,7 +11,13 @@
 #include "report/listing.hpp"
 #include "report/results_json.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::listing_text;
+using report::results_json;
+using report::run_summary;
+using report::tip_response_csv;
+using report::write_file_atomically;
 
 namespace {
 // Read, check and build; every diagnostic (warnings too) lands in `diag` and is
@@ -145,4 +151,4 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   return rc;
 }
 
-}  // namespace imra::report
+}  // namespace imra::app

@@ -1,4 +1,4 @@
-#include "validation_case.hpp"
+#include "validation/validation_case.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,0 +1,33 @@
+#pragma once
+// The results of one analysis case, as the run driver (app/run_case.hpp) hands
+// them to the report layer (listing, results file) and the figures.
+#include <optional>
+#include <vector>
+
+#include "deck/deck_checker.hpp"
+#include "fem/fan_plot.hpp"
+#include "fem/rotating_modes.hpp"
+#include "model/analysis_case.hpp"
+#include "solve/forward_flight.hpp"
+#include "solve/frequency_tuning.hpp"
+#include "solve/static_solution.hpp"
+
+namespace imra::report {
+
+struct CaseResults {
+  deck::Deck deck;
+  model::AnalysisCase analysis;
+  std::optional<solve::TuningResult> tuning;
+  fem::ModalSolution modes;
+  std::vector<int> basis;
+  std::optional<fem::FanPlotData> fan;
+  struct StaticCase {
+    model::StaticLoadCase loads;
+    solve::StaticResult result;                // with the deck's structural path
+    std::vector<solve::StaticResult> others;   // COMPARE YES: the other two paths
+  };
+  std::vector<StaticCase> statics;
+  std::optional<solve::ForwardFlightResults> forward;  // TRIM card
+};
+
+}  // namespace imra::report
