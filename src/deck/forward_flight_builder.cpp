@@ -89,7 +89,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       const std::filesystem::path file = base / a->text("FILE");
       ff.aero.c81_file = file.string();
       try {
-        (void)aero::AirfoilTable::read_c81(ff.aero.c81_file);
+        ff.aero.table = std::make_shared<const aero::AirfoilTable>(aero::AirfoilTable::read_c81(ff.aero.c81_file));
       } catch (const aero::AirfoilTableError& e) {
         diag.error((*a)["FILE"].where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(),
                    (*a)["FILE"].width);

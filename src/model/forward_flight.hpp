@@ -3,8 +3,13 @@
 // FLOQUET, SWEEP, AIRFOIL and the flight condition): trim, periodic response,
 // Floquet stability, and a sweep of one parameter (doc/user-guide.md).
 #include <optional>
+#include <memory>
 #include <string>
 #include <vector>
+
+namespace imra::aero {
+class AirfoilTable;  // aero/airfoil_table.hpp
+}
 
 namespace imra::model {
 
@@ -44,7 +49,9 @@ struct StabilitySpec {
 };
 
 struct AeroSpec {
-  std::string c81_file;       // resolved path of a C81 table (empty: the linear airfoil)
+  std::string c81_file;       // resolved path of a C81 table (empty: the linear airfoil), for messages
+  // The table, parsed once by the deck builder (solvers do no file I/O); null: the linear airfoil.
+  std::shared_ptr<const aero::AirfoilTable> table;
   double tip_loss = 1.0;      // B
   double tip_mach = 0.0;      // Omega R / a (tables)
   bool noncirculatory = true;

@@ -97,10 +97,8 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
                                           const fem::ModalSolution& modes, const std::vector<int>& basis) {
   const model::ForwardFlightCase& ff = ac.forward;
   ForwardFlightResults out;
-  std::unique_ptr<aero::AirfoilTable> table;
-  if (!ff.aero.c81_file.empty()) table = std::make_unique<aero::AirfoilTable>(aero::AirfoilTable::read_c81(ff.aero.c81_file));
   AeroOptions ao;
-  ao.table = table.get();
+  ao.table = ff.aero.table.get();  // parsed by the deck builder
   ao.tip_loss = ff.aero.tip_loss;
   ao.tip_mach = ff.aero.tip_mach;
   ao.noncirculatory = ff.aero.noncirculatory;
