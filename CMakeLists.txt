@@ -18,6 +18,7 @@ find_package(GTest REQUIRED)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 enable_testing()
 include(GoogleTest)
+include(${CMAKE_SOURCE_DIR}/cmake/ImraTesting.cmake)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -30,10 +31,26 @@ if(EXISTS ${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
+# `make install` (cmake --install): the command, the decks, the documentation and
+# the reference tables (test install_tree installs into a scratch prefix and checks).
+include(GNUInstallDirs)
+install(TARGETS imra RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY decks/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imra/decks)
+install(DIRECTORY reference/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imra/reference)
+install(DIRECTORY plots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imra/plots)
+install(DIRECTORY doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+imra_test(NAME install_tree LABELS unit TIMEOUT 120 QUICK
+          COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test
+                  -DSRC=${CMAKE_SOURCE_DIR} -DBINDIR=${CMAKE_INSTALL_BINDIR} -DDATADIR=${CMAKE_INSTALL_DATADIR}
+                  -DDOCDIR=${CMAKE_INSTALL_DOCDIR} -P ${CMAKE_SOURCE_DIR}/tools/check_install.cmake)
+imra_test(NAME makefile_local_overrides LABELS unit TIMEOUT 60 QUICK
+          COMMAND sh ${CMAKE_SOURCE_DIR}/tools/check_makefile_local.sh ${CMAKE_SOURCE_DIR}
+                  ${CMAKE_BINARY_DIR}/makefile-local-test)
+
 # The committed card reference must match what the registry generates.
-add_test(NAME deck_reference_is_current
-         COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra>
-                 -DCOMMITTED=${CMAKE_SOURCE_DIR}/doc/deck-reference.md
-                 -DTEMPLATE=${CMAKE_SOURCE_DIR}/decks/template.deck
-                 -P ${CMAKE_SOURCE_DIR}/validation/check_generated_docs.cmake)
-set_tests_properties(deck_reference_is_current PROPERTIES LABELS "unit;deck")
+imra_test(NAME deck_reference_is_current LABELS unit deck TIMEOUT 60 QUICK
+          COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra>
+                  -DCOMMITTED=${CMAKE_SOURCE_DIR}/doc/deck-reference.md
+                  -DTEMPLATE=${CMAKE_SOURCE_DIR}/decks/template.deck
+                  -P ${CMAKE_SOURCE_DIR}/validation/check_generated_docs.cmake)

@@ -1,13 +1,24 @@
 # Thin driver: configuration lives in Makefile.inc (and an optional Makefile.local).
-include Makefile.inc
+# Makefile.local is read first, so any line copied into it from Makefile.inc and
+# edited there wins (Makefile.inc sets only what is still unset); a variable on the
+# make command line wins over both. `make print-config` shows the result
+# (test makefile_local_overrides).
+# make's built-in CXX and CC would count as set: drop them so that ?= can set them.
+ifeq ($(origin CXX),default)
+undefine CXX
+endif
+ifeq ($(origin CC),default)
+undefine CC
+endif
 -include Makefile.local
+include Makefile.inc
 
 CMAKE_FLAGS = -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
               -DCMAKE_CXX_COMPILER=$(CXX) -DCMAKE_C_COMPILER=$(CC) \
               -DCMAKE_INSTALL_PREFIX=$(PREFIX) \
               -DCMAKE_CXX_FLAGS="$(CXXFLAGS_EXTRA)"
 
-.PHONY: all setup configure build run test validate bench docs install clean
+.PHONY: all setup configure build run test quick validate bench docs install clean print-config
 
 all: build
 
@@ -31,6 +42,10 @@ run: build
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
 
+# The quick subset (CTest label `quick`, under a minute).
+quick: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L quick
+
 validate: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L validation
 
@@ -44,6 +59,17 @@ docs: build
 
 install: build
 	cmake --install $(BUILD_DIR)
+
+print-config:
+	@echo "CXX=$(CXX)"
+	@echo "CC=$(CC)"
+	@echo "BUILD_TYPE=$(BUILD_TYPE)"
+	@echo "CXXFLAGS_EXTRA=$(CXXFLAGS_EXTRA)"
+	@echo "BUILD_DIR=$(BUILD_DIR)"
+	@echo "JOBS=$(JOBS)"
+	@echo "PREFIX=$(PREFIX)"
+	@echo "DECK=$(DECK)"
+	@echo "OUT_DIR=$(OUT_DIR)"
 
 clean:
 	rm -rf $(BUILD_DIR)

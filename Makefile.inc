@@ -1,5 +1,6 @@
-# IMRA site configuration (copy to Makefile.local to override any line).
-# Read by the top-level Makefile, which drives CMake and CTest.
+# IMRA site configuration. To change a setting, copy its line to Makefile.local
+# and edit it there: Makefile.local is read first, and every line here sets only
+# what is still unset (?=). Read by the top-level Makefile, which drives CMake and CTest.
 
 # Compilers
 CXX        ?= g++

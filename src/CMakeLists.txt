@@ -98,4 +98,8 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
 add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
 target_link_libraries(imra_unit_tests PRIVATE imra_app GTest::gtest_main)
 target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(imra_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+imra_gtests(imra_unit_tests LABELS unit TIMEOUT 300
+            SLOW RunCase.SweepMarksFailedPointsAndRunsTheOthers ForwardFlight.PropulsiveTrimBalancesWeightDragAndMoments
+                 ForwardFlight.WindTunnelTrimZeroesTheFirstHarmonicFlapping
+                 ForwardFlight.QuasilinearizationConvergesQuadratically
+            REGRESSION RunCase.Reproducible)

@@ -22,11 +22,11 @@ foreach(case_dir ${IMRA_CASES})
   file(STRINGS ${case_dir}/case.txt deck_line REGEX "^deck")
   string(REGEX REPLACE "^deck[ \t]+" "" deck_file "${deck_line}")
   get_filename_component(deck_stem "${deck_file}" NAME_WE)
-  add_test(NAME validation.${case}
-           COMMAND imra-validate ${case_dir} --reference ${CMAKE_SOURCE_DIR}/reference
-                   --report ${IMRA_VALIDATION_OUT}/cases/${case}.md
-                   --results ${IMRA_VALIDATION_OUT}/results/${deck_stem}.json)
-  set_tests_properties(validation.${case} PROPERTIES LABELS "validation;${labels}")
+  # The case's labels line may carry `quick` (a case that runs in a few seconds).
+  imra_test(NAME validation.${case} LABELS validation ${labels} TIMEOUT 900
+            COMMAND imra-validate ${case_dir} --reference ${CMAKE_SOURCE_DIR}/reference
+                    --report ${IMRA_VALIDATION_OUT}/cases/${case}.md
+                    --results ${IMRA_VALIDATION_OUT}/results/${deck_stem}.json)
   list(APPEND IMRA_CASE_TESTS validation.${case})
 endforeach()
 
@@ -35,20 +35,18 @@ endforeach()
 file(GLOB IMRA_BAD_DECKS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/*.deck)
 foreach(deck ${IMRA_BAD_DECKS})
   get_filename_component(name ${deck} NAME_WE)
-  add_test(NAME bad_deck.${name}
-           COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra> -DDECK=${deck}
-                   -DEXPECT=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/${name}.expect
-                   -DWORK=${IMRA_VALIDATION_OUT}/bad_decks/${name}
-                   -DREPORT=${IMRA_VALIDATION_OUT}/bad_decks/${name}.md
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
-  set_tests_properties(bad_deck.${name} PROPERTIES LABELS "validation;deck;bad_deck"
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks)
+  imra_test(NAME bad_deck.${name} LABELS validation deck bad_deck TIMEOUT 60 QUICK
+            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks
+            COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra> -DDECK=${deck}
+                    -DEXPECT=${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/${name}.expect
+                    -DWORK=${IMRA_VALIDATION_OUT}/bad_decks/${name}
+                    -DREPORT=${IMRA_VALIDATION_OUT}/bad_decks/${name}.md
+                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_deck.cmake)
   list(APPEND IMRA_CASE_TESTS bad_deck.${name})
 endforeach()
 
 # The comparison report: runs after every case (pass or fail) and gathers them.
-add_test(NAME validation.report
-         COMMAND ${CMAKE_COMMAND} -DOUT=${IMRA_VALIDATION_OUT} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report.cmake)
-set_tests_properties(validation.report PROPERTIES LABELS "validation;report" DEPENDS "${IMRA_CASE_TESTS}")
+imra_test(NAME validation.report LABELS validation report TIMEOUT 60 DEPENDS ${IMRA_CASE_TESTS}
+          COMMAND ${CMAKE_COMMAND} -DOUT=${IMRA_VALIDATION_OUT} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                  -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/figures.cmake)

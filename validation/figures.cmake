@@ -8,11 +8,9 @@
 # A spec's caption is its `$ caption:` comment line (plots/README.md).
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   if(TARGET imra_figures)
-    add_test(NAME validation.figures
-             COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra> -DPLOTS=${CMAKE_SOURCE_DIR}/plots
-                     -DOUT=${IMRA_VALIDATION_OUT} -P ${CMAKE_CURRENT_LIST_FILE})
-    set_tests_properties(validation.figures PROPERTIES LABELS "validation;report"
-                         DEPENDS "${IMRA_CASE_TESTS}")
+    imra_test(NAME validation.figures LABELS validation report TIMEOUT 300 DEPENDS ${IMRA_CASE_TESTS}
+              COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra> -DPLOTS=${CMAKE_SOURCE_DIR}/plots
+                      -DOUT=${IMRA_VALIDATION_OUT} -P ${CMAKE_CURRENT_LIST_FILE})
     set_property(TEST validation.report APPEND PROPERTY DEPENDS validation.figures)
   endif()
   return()

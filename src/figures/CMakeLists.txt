@@ -37,7 +37,4 @@ target_compile_definitions(imra_figures_tests PRIVATE
   IMRA_EXE="$<TARGET_FILE:imra>")
 # The command-line tests run the imra executable.
 add_dependencies(imra_figures_tests imra)
-# Labels "unit" and "plot": gtest_discover_tests (CMake 3.25) flattens a
-# "unit;plot" list, so "plot" comes from this folder's LABELS (as in src/plot).
-gtest_discover_tests(imra_figures_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-set_property(DIRECTORY APPEND PROPERTY LABELS plot)
+imra_gtests(imra_figures_tests LABELS unit plot TIMEOUT 120)

@@ -36,7 +36,4 @@ target_link_libraries(imra_plot_examples PRIVATE imra_plot)
 file(GLOB IMRA_PLOT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(imra_plot_tests ${IMRA_PLOT_TESTS})
 target_link_libraries(imra_plot_tests PRIVATE imra_plot PNG::PNG GTest::gtest_main)
-# Labels "unit" and "plot". gtest_discover_tests (CMake 3.25) flattens PROPERTIES LABELS "unit;plot"
-# into "LABELS unit plot", which keeps only "unit"; so "plot" comes from this folder's LABELS.
-gtest_discover_tests(imra_plot_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
-set_property(DIRECTORY APPEND PROPERTY LABELS plot)
+imra_gtests(imra_plot_tests LABELS unit plot TIMEOUT 120)
