@@ -103,7 +103,8 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       } else {
         ff.aero.c81_sha256 = sha256_hex(table.bytes);
         try {
-          (void)aero::AirfoilTable::parse_c81(table.bytes, ff.aero.c81_file);
+          ff.aero.table =
+              std::make_shared<const aero::AirfoilTable>(aero::AirfoilTable::parse_c81(table.bytes, ff.aero.c81_file));
         } catch (const aero::AirfoilTableError& e) {
           diag.error(fv.where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(), fv.width);
         }

@@ -7,6 +7,7 @@
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/time_integration.hpp"
+#include "solve/harmonic_balance_trim.hpp"
 
 namespace imra::solve {
 
@@ -77,8 +78,7 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
       o.azimuths = rs.azimuths;
       o.tolerance = rs.tolerance;
       o.max_revolutions = rs.max_revolutions;
-      Eigen::VectorXd x0(2 * start.size());
-      x0 << start.y.col(0), start.yd.col(0);
+      const Eigen::VectorXd x0 = start.state(0);
       return time_integration(eq, f, o, &x0);
     }
   }
@@ -98,10 +98,8 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
                                           const std::function<void(const std::string&)>& progress) {
   const model::ForwardFlightCase& ff = ac.forward;
   ForwardFlightResults out;
-  std::unique_ptr<aero::AirfoilTable> table;
-  if (!ff.aero.c81_file.empty()) table = std::make_unique<aero::AirfoilTable>(aero::AirfoilTable::read_c81(ff.aero.c81_file));
   AeroOptions ao;
-  ao.table = table.get();
+  ao.table = ff.aero.table.get();  // parsed by the deck builder
   ao.tip_loss = ff.aero.tip_loss;
   ao.tip_mach = ff.aero.tip_mach;
   ao.noncirculatory = ff.aero.noncirculatory;

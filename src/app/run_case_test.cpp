@@ -1,4 +1,4 @@
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,11 @@
 #include "testing/file_text.hpp"
 #include "testing/unique_temp_dir.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::kResultsSchema;
+using report::results_json;
+using report::write_file_atomically;
 
 namespace {
 namespace fs = std::filesystem;
@@ -163,4 +167,4 @@ TEST(AtomicFile, FailureLeavesNothing) {
   EXPECT_EQ(files, 1);  // no temporaries left
 }
 
-}  // namespace imra::report
+}  // namespace imra::app

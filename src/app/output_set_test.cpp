@@ -1,3 +1,4 @@
+// The output set (report/output_set.hpp) as a run writes it (app/run_case.cpp).
 #include "report/output_set.hpp"
 
 #include <gtest/gtest.h>
@@ -14,11 +15,14 @@
 #include <sstream>
 #include <thread>
 
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 #include "testing/file_text.hpp"
 #include "testing/unique_temp_dir.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::OutputSet;
+using report::recover_output_set;
 
 namespace {
 namespace fs = std::filesystem;
@@ -209,4 +213,4 @@ TEST(OutputSet, FullDiskLeavesTheOldSetOrTheNewSet) {
   EXPECT_EQ(outcomes, (std::set<int>{0, 1, 2}));
 }
 
-}  // namespace imra::report
+}  // namespace imra::app

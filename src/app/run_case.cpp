@@ -1,4 +1,4 @@
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 #include "report/forward_flight_report.hpp"
 
@@ -12,7 +12,13 @@
 #include "report/listing.hpp"
 #include "report/results_json.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::listing_text;
+using report::results_json;
+using report::run_summary;
+using report::tip_response_csv;
+using report::OutputSet;
 
 namespace {
 // Messages of the figure writer name the staging folder; the user sees the output folder.
@@ -66,7 +72,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
       o << "  last frequencies:";
       for (size_t i = 0; i < ac.tune.size(); ++i)
         o << " " << ac.tune[i].mode_label << "=" << r.tuning->frequencies[i] << " (target " << ac.tune[i].target << ")";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     }
   }
   stage("rotating modes: " + std::to_string(ac.n_elements) + " elements");
@@ -74,7 +80,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
   try {
     r.basis = fem::select_modal_basis(r.modes, ac.modes);
   } catch (const std::runtime_error& e) {
-    throw SolverFailure(e.what());
+    throw solve::SolverError(e.what());
   }
   for (const auto& L : ac.statics) {
     stage("static load case " + std::to_string(r.statics.size() + 1) + "/" + std::to_string(ac.statics.size()));
@@ -84,7 +90,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
       o << "static solution (" << s.path << " path) did not converge to ||R||/||P|| < " << solve::kStaticTolerance
         << "\n  step  iteration  ||R||/||P||\n";
       for (const auto& h : s.history) o << "  " << h.step << "  " << h.iteration << "  " << h.residual << "\n";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     };
     if (!sc.result.converged) fail(sc.result);
     if (L.compare_paths)
@@ -110,7 +116,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
     // failed points, marked, and run_deck exits non-zero after writing.
     if (!ac.forward.sweep && !r.forward->all_converged()) {
       const solve::FlightPoint& p = r.forward->points.front();
-      throw SolverFailure("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
+      throw solve::SolverError("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
     }
   }
   r.analysis = std::move(ac);
@@ -135,7 +141,7 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
     Progress tell;
     if (progress) tell = [&](const std::string& s) { *progress << "imra: " << deck_path << ": " << s << std::endl; };
     r = solve_case(std::move(loaded->first), std::move(loaded->second), tell);
-  } catch (const SolverFailure& e) {
+  } catch (const solve::SolverError& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;
   } catch (const fem::EigenproblemFailure& e) {
@@ -179,4 +185,4 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   return rc;
 }
 
-}  // namespace imra::report
+}  // namespace imra::app
