@@ -18,10 +18,11 @@ if [ -z "$CLANGXX" ]; then
 fi
 
 build() {
+  mkdir -p "$BUILD"
   cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER="$CLANGXX" -DIMRA_FUZZ=ON \
-        -DIMRA_WITH_FIGURES=OFF > "$BUILD.configure.log" 2>&1 || { cat "$BUILD.configure.log"; exit 1; }
+        -DIMRA_WITH_FIGURES=OFF > "$BUILD/configure.log" 2>&1 || { cat "$BUILD/configure.log"; exit 1; }
   if ! grep -q "deck_fuzzer" "$BUILD/src/fuzz/Makefile" 2>/dev/null; then
-    grep "IMRA_FUZZ" "$BUILD.configure.log" || true
+    grep "IMRA_FUZZ" "$BUILD/configure.log" || true
     echo "fuzz-deck: the deck fuzzer is skipped (see the message above)"
     return 1
   fi
