@@ -1,5 +1,5 @@
-# Google Benchmark timings of the structural operator (issue 3 section 6) and
-# of the forward-flight analysis (issue 4 section 7).
+# Google Benchmark timings of the structural operator and
+# of the forward-flight analysis (doc/benchmarks.md).
 # Built only on request: `make bench` (cmake --build <dir> --target benchmarks);
 # the executables land in the runtime output directory (<build>/bin).
 # They are deliberately NOT CTest tests: speed is measured by benchmarks,

@@ -1,4 +1,4 @@
-// Benchmarks of the forward-flight analysis (issue 4 section 7): the building
+// Benchmarks of the forward-flight analysis (doc/benchmarks.md, "Forward flight"): the building
 // blocks of one quasilinearization iteration and of one stability point, on
 // each structural path.
 //
@@ -90,16 +90,16 @@ model::StructuralOptions options_for(Path p) {
   model::StructuralOptions o;
   switch (p) {
     case Path::Explicit:
-      o.path = model::StructuralPathChoice::Explicit;
-      o.jacobian = model::JacobianChoice::Analytic;
+      o.path = model::StructuralPath::Explicit;
+      o.jacobian = model::JacobianMethod::Analytic;
       break;
     case Path::SemiImplicit:
-      o.path = model::StructuralPathChoice::SemiImplicit;
-      o.jacobian = model::JacobianChoice::Automatic;
+      o.path = model::StructuralPath::SemiImplicit;
+      o.jacobian = model::JacobianMethod::Automatic;
       break;
     case Path::FullyImplicit:
-      o.path = model::StructuralPathChoice::FullyImplicit;
-      o.jacobian = model::JacobianChoice::Automatic;
+      o.path = model::StructuralPath::FullyImplicit;
+      o.jacobian = model::JacobianMethod::Automatic;
       break;
   }
   return o;

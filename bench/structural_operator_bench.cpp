@@ -1,4 +1,4 @@
-// Benchmarks of the structural operator (issue 3 section 6): one element's
+// Benchmarks of the structural operator (doc/benchmarks.md): one element's
 // loads and Jacobian for each path, the whole blade (10 elements) loads and
 // Jacobian for each path and method, and the modal form of Eq. 48 with 6 modes
 // (2 lag, 3 flap, 1 torsion).
@@ -117,13 +117,13 @@ std::string method_name(JacobianMethod m) {
   return "?";
 }
 
-model::JacobianChoice to_choice(JacobianMethod m) {
+model::JacobianMethod to_choice(JacobianMethod m) {
   switch (m) {
-    case JacobianMethod::Automatic: return model::JacobianChoice::Automatic;
-    case JacobianMethod::FiniteDifference: return model::JacobianChoice::FiniteDifference;
-    case JacobianMethod::Analytic: return model::JacobianChoice::Analytic;
+    case JacobianMethod::Automatic: return model::JacobianMethod::Automatic;
+    case JacobianMethod::FiniteDifference: return model::JacobianMethod::FiniteDifference;
+    case JacobianMethod::Analytic: return model::JacobianMethod::Analytic;
   }
-  return model::JacobianChoice::Automatic;
+  return model::JacobianMethod::Automatic;
 }
 
 std::vector<std::pair<double, double>> shear_table() {
@@ -137,11 +137,11 @@ model::StructuralOptions options_for(Variant v, JacobianMethod m = JacobianMetho
   model::StructuralOptions o;
   o.jacobian = to_choice(m);
   switch (v) {
-    case Variant::Explicit: o.path = model::StructuralPathChoice::Explicit; break;
-    case Variant::SemiImplicit: o.path = model::StructuralPathChoice::SemiImplicit; break;
-    case Variant::FullyImplicit: o.path = model::StructuralPathChoice::FullyImplicit; break;
+    case Variant::Explicit: o.path = model::StructuralPath::Explicit; break;
+    case Variant::SemiImplicit: o.path = model::StructuralPath::SemiImplicit; break;
+    case Variant::FullyImplicit: o.path = model::StructuralPath::FullyImplicit; break;
     case Variant::FullyImplicitBox: {
-      o.path = model::StructuralPathChoice::FullyImplicit;
+      o.path = model::StructuralPath::FullyImplicit;
       o.section.shape = model::SectionChoice::Shape::Box;
       o.section.composite = true;
       const structure::LaminaProperties L = structure::t300_5208();
@@ -151,7 +151,7 @@ model::StructuralOptions options_for(Variant v, JacobianMethod m = JacobianMetho
       break;
     }
     case Variant::FullyImplicitShearTable:
-      o.path = model::StructuralPathChoice::FullyImplicit;
+      o.path = model::StructuralPath::FullyImplicit;
       o.section.shear_table = shear_table();
       break;
   }

@@ -1,4 +1,9 @@
 # Layers, arrows one way (doc/architecture.md): deck -> model <- fem <- (solve, report) <- figures; app drives them.
+# The one atomic file writer (report/ and plot/ write through it).
+add_library(imra_io io/atomic_file.cpp)
+target_include_directories(imra_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_features(imra_io PUBLIC cxx_std_20)
+
 add_library(imra_core
   deck/source_location.cpp
   deck/diagnostics.cpp
@@ -46,13 +51,12 @@ add_library(imra_core
   aero/inflow.cpp
   aero/airfoil_table.cpp
   structure/blade_structural_operator.cpp
-  report/atomic_file.cpp
   report/listing.cpp
   report/results_json.cpp
   report/forward_flight_report.cpp
 )
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(imra_core PUBLIC imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json
+target_link_libraries(imra_core PUBLIC imra_io imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
                       SUNDIALS::sunmatrixdense_shared)
 

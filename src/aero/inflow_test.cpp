@@ -32,14 +32,19 @@ TEST(Inflow, GlauertForwardFlight) {
   EXPECT_THROW(glauert_inflow(0.0, 0.1, 0.0), std::invalid_argument);
 }
 
-// Drees: ky = -2 mu; kx from the wake skew; the mean over the disk of the linear
-// inflow is lambda_0 (the first harmonics average to zero over psi).
+// Drees: ky = -2 mu; kx from the wake skew chi = atan(mu / lambda), checked
+// against the same law written without the angle (1/sin chi = sqrt(1 + (lambda/mu)^2),
+// cot chi = lambda/mu), kx = 4/3 [(1 - 1.8 mu^2) sqrt(1 + (lambda/mu)^2) - lambda/mu],
+// evaluated by hand: 0.98957277 at (0.3, 0.03) and 0.79721250 at (0.1, 0.05); in the
+// edgewise limit lambda -> 0, kx -> 4/3 (1 - 1.8 mu^2). The mean over the disk of the
+// linear inflow is lambda_0 (the first harmonics average to zero over psi).
 TEST(Inflow, DreesCoefficients) {
   const double mu = 0.3, lambda = 0.03;
   const DreesCoefficients k = drees_coefficients(mu, lambda);
-  const double chi = std::atan(mu / lambda);
-  EXPECT_NEAR(k.wake_skew, chi, 1e-15);
-  EXPECT_NEAR(k.kx, 4.0 / 3.0 * (1 - std::cos(chi) - 1.8 * mu * mu) / std::sin(chi), 1e-15);
+  EXPECT_NEAR(k.wake_skew, std::numbers::pi / 2 - std::atan(lambda / mu), 1e-15);
+  EXPECT_NEAR(k.kx, 0.98957277, 1e-8);
+  EXPECT_NEAR(drees_coefficients(0.1, 0.05).kx, 0.79721250, 1e-8);
+  EXPECT_NEAR(drees_coefficients(0.2, 1e-12).kx, 4.0 / 3.0 * (1 - 1.8 * 0.04), 1e-10);
   EXPECT_DOUBLE_EQ(k.ky, -0.6);
   double mean = 0;
   const int n = 360;

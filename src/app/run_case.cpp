@@ -79,12 +79,12 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
     };
     if (!sc.result.converged) fail(sc.result);
     if (L.compare_paths)
-      for (auto p : {model::StructuralPathChoice::Explicit, model::StructuralPathChoice::SemiImplicit,
-                     model::StructuralPathChoice::FullyImplicit}) {
+      for (auto p : {model::StructuralPath::Explicit, model::StructuralPath::SemiImplicit,
+                     model::StructuralPath::FullyImplicit}) {
         if (p == ac.structure.path) continue;
         model::StructuralOptions o = ac.structure;
         o.path = p;
-        if (o.jacobian == model::JacobianChoice::Analytic) o.jacobian = model::JacobianChoice::Automatic;
+        if (o.jacobian == model::JacobianMethod::Analytic) o.jacobian = model::JacobianMethod::Automatic;
         sc.others.push_back(solve::solve_static(ac.rotor, ac.n_elements, o, ac.modes.pitch, L));
         if (!sc.others.back().converged) fail(sc.others.back());
       }

@@ -1,4 +1,5 @@
 #include "deck/card_image.hpp"
+#include "deck/letter_case.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -9,10 +10,6 @@ namespace {
 
 constexpr int kColumns = 80;
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // Position of the '$' that starts a comment, ignoring '$' inside quotes.
 size_t comment_start(const std::string& s) {

@@ -1,4 +1,5 @@
 #include "deck/deck_checker.hpp"
+#include "deck/letter_case.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -44,10 +45,6 @@ const Card* Deck::first(std::string_view name) const {
 
 namespace {
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // Parses one field's text according to its declaration; reports problems.
 bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& raw, UnitSystem units,

@@ -1,4 +1,5 @@
 #include "deck/deck_reader.hpp"
+#include "deck/letter_case.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -15,10 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string trim(const std::string& s) {
   size_t b = s.find_first_not_of(' ');

@@ -1,4 +1,5 @@
 #include "deck/forward_flight_builder.hpp"
+#include "deck/choice_tables.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -22,15 +23,9 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   ff.advance_ratio = flight ? flight->real("MU") : 0.0;
 
   model::TrimSpec& t = ff.trim;
-  const std::string& kind = trim->text("KIND");
-  t.kind = kind == "PROPUL" ? model::TrimKind::Propulsive
-           : kind == "WINDTUN" ? model::TrimKind::WindTunnel
-                               : model::TrimKind::Prescribed;
-  t.target = trim->text("TARGET") == "MOMENT" ? model::WindTunnelTarget::HubMoments : model::WindTunnelTarget::Flapping;
-  const std::string& inflow = trim->text("INFLOW");
-  t.inflow = inflow == "DREES" ? model::InflowModel::Drees
-             : inflow == "NONE" ? model::InflowModel::None
-                                : model::InflowModel::Uniform;
+  t.kind = choose(*trim, trim_kind_choices());
+  t.target = choose(*trim, trim_target_choices());
+  t.inflow = choose(*trim, inflow_choices());
   t.flat_plate = trim->real("FLATPL");
   t.x_cg = nd(*trim, "XCG");
   t.h_cg = nd(*trim, "HCG");
@@ -41,7 +36,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   const bool needs_ct = t.kind != model::TrimKind::Prescribed;
   if (needs_ct && (!flight || !flight->has("CT")))
     diag.error(flight ? (*flight)["CT"].where : trim->where,
-               std::string("TRIM KIND = ") + kind + " needs the thrust (weight) coefficient: FLIGHT field 3 (CT)",
+               std::string("TRIM KIND = ") + trim->text("KIND") + " needs the thrust (weight) coefficient: FLIGHT field 3 (CT)",
                flight ? (*flight)["CT"].width : 4);
   if (flight && flight->has("CT")) t.weight_coefficient = flight->real("CT");
   if (t.kind == model::TrimKind::Prescribed && t.inflow != model::InflowModel::None && ff.advance_ratio == 0.0)
@@ -61,10 +56,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   }
 
   if (const Card* r = deck.first("PERIOD")) {
-    const std::string& m = r->text("METHOD");
-    ff.response.method = m == "HB"     ? model::ResponseMethod::HarmonicBalance
-                         : m == "TIME" ? model::ResponseMethod::TimeIntegration
-                                       : model::ResponseMethod::Quasilinearization;
+    ff.response.method = choose(*r, response_method_choices());
     ff.response.harmonics = static_cast<int>(r->integer("NHARM"));
     ff.response.azimuths = static_cast<int>(r->integer("NPSI"));
     ff.response.tolerance = r->real("TOL");
@@ -101,11 +93,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   }
   if (const Card* s = deck.first("SWEEP")) {
     model::SweepSpec sw;
-    const std::string& p = s->text("PARAM");
-    sw.parameter = p == "MU"    ? model::SweepParameter::AdvanceRatio
-                   : p == "CT"  ? model::SweepParameter::Weight
-                   : p == "PLY" ? model::SweepParameter::PlyAngle
-                                : model::SweepParameter::Path;
+    sw.parameter = choose(*s, sweep_parameter_choices());
     if (sw.parameter == model::SweepParameter::Path) {
       sw.labels = {"EXPLICIT", "SEMIIMP", "IMPLICIT"};
       for (const char* f : {"START", "END", "STEP"})
@@ -114,7 +102,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       bool ok = true;
       for (const char* f : {"START", "END", "STEP"})
         if (!s->has(f)) {
-          diag.error((*s)[f].where, s->describe(f) + " is required for PARAM = " + p, (*s)[f].width);
+          diag.error((*s)[f].where, s->describe(f) + " is required for PARAM = " + s->text("PARAM"), (*s)[f].width);
           ok = false;
         }
       if (ok) {

@@ -1,4 +1,6 @@
 #include "deck/model_builder.hpp"
+#include "deck/choice_tables.hpp"
+#include "deck/letter_case.hpp"
 
 #include "deck/forward_flight_builder.hpp"
 #include "deck/nondimensionalizer.hpp"
@@ -15,13 +17,6 @@ namespace imra::deck {
 namespace {
 
 using model::AnalysisCase;
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 
 }  // namespace
 
@@ -129,7 +124,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   rm.blade = model::BladeProperties(std::move(st));
 
   if (const Card* r = deck.first("ROOT")) {
-    rm.root.type = r->text("TYPE") == "ARTICUL" ? model::RootType::Articulated : model::RootType::Hingeless;
+    rm.root.type = choose(*r, root_type_choices());
     rm.root.k_flap = nd(*r, "KFLAP");
     rm.root.c_flap = nd(*r, "CFLAP");
     rm.root.k_lag = nd(*r, "KLAG");
@@ -138,7 +133,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
     if (rm.root.type == model::RootType::Hingeless)
       for (const char* f : {"KFLAP", "CFLAP", "KLAG", "CLAG"})
         if ((*r)[f].given)
-          diag.warning((*r)[f].where, r->describe(f) + " is ignored for a HINGELESS root", (*r)[f].width);
+          diag.warning((*r)[f].where, r->describe(f) + " is ignored for a CLAMPED (hingeless) root", (*r)[f].width);
   }
 
   for (const Card* c : deck.all("CONM")) {
@@ -197,16 +192,13 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   std::vector<std::pair<std::string, const Card*>> seen_params;
   for (const Card* t : deck.all("TUNE")) {
     model::TuneTarget tt;
-    tt.mode_label = t->text("MODE");
-    for (auto& ch : tt.mode_label) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    tt.mode_label = upper(t->text("MODE"));
     if (!std::regex_match(tt.mode_label, label_re))
       diag.error((*t)["MODE"].where,
                  t->describe("MODE") + " = '" + t->text("MODE") + "' is not a mode label (LAG<n>, FLAP<n>, TORS<n>)",
                  (*t)["MODE"].width);
     const std::string& p = t->text("PARAM");
-    tt.param = p == "EIFLAP" ? model::TunedStiffness::EiFlap
-               : p == "EILAG" ? model::TunedStiffness::EiLag
-                              : model::TunedStiffness::Gj;
+    tt.param = choose(*t, tuned_stiffness_choices());
     tt.target = t->real("TARGET");
     for (auto& [q, prev] : seen_params)
       if (q == p)
@@ -220,7 +212,6 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   build_plot_requests(deck, ac, diag);
   build_structural_options(deck, nd, ac, diag);
   build_forward_flight(deck, nd, ac, diag);
-  (void)fmt;
   if (diag.error_count() > errors_before) return std::nullopt;
   return ac;
 }

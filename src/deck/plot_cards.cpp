@@ -128,7 +128,8 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
            "the horizontal flanges and T2 of the vertical flanges, in the length unit UNIT (the figure is drawn in "
            "it); YC, ZC place the box centre relative to the elastic axis. The horizontal flanges and the outer "
            "halves of the vertical flanges are 0 deg plies, the inner halves are at the ply angle LAMBDA (Celi 1992 "
-           "Example III). This card stands in for the composite SECTION cards of issue 3.",
+           "Example III). An analysis deck declares its box on the SECTION card (SHAPE BOX); this card "
+           "declares the box a figure specification draws.",
            false, 0,
            {real("C", "Outer width along y0.").req().gt(0), real("H", "Outer height along z0.").req().gt(0),
             real("T1", "Thickness of the horizontal flanges.").req().gt(0),

@@ -1,4 +1,5 @@
 #include "deck/plot_request_builder.hpp"
+#include "deck/letter_case.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -8,15 +9,6 @@
 namespace imra::deck {
 
 namespace {
-
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 // Default image size of each kind (doc/figures.md; the same as figures::default_size).
 std::pair<int, int> default_size(const std::string& kind) {
@@ -36,8 +28,6 @@ bool is_mode_label_text(const std::string& s) {
   static const std::regex re("^(LAG|FLAP|TORS|AXIAL)[1-9][0-9]*$");
   return std::regex_match(s, re);
 }
-
-namespace {}  // namespace
 
 void build_plot_requests(const Deck& deck, model::AnalysisCase& analysis, Diagnostics& diag) {
   std::map<std::string, const Card*> files;  // lower-case file name -> first PLOT card writing it

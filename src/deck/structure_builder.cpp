@@ -1,4 +1,5 @@
 #include "deck/structure_builder.hpp"
+#include "deck/choice_tables.hpp"
 
 namespace imra::deck {
 
@@ -6,43 +7,34 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
                               Diagnostics& diag) {
   model::StructuralOptions& o = ac.structure;
   if (const Card* c = deck.first("STRUCT")) {
-    const std::string& p = c->text("PATH");
-    o.path = p == "EXPLICIT" ? model::StructuralPathChoice::Explicit
-             : p == "SEMIIMP" ? model::StructuralPathChoice::SemiImplicit
-                              : model::StructuralPathChoice::FullyImplicit;
-    const std::string& j = c->text("JACOBIAN");
-    o.jacobian = j == "FD" ? model::JacobianChoice::FiniteDifference
-                 : j == "ANALYTIC" ? model::JacobianChoice::Analytic
-                                   : model::JacobianChoice::Automatic;
+    o.path = choose(*c, path_choices());
+    o.jacobian = choose(*c, jacobian_choices());
     if (c->has("FDSTEP")) o.fd_step = c->real("FDSTEP");
-    if (o.jacobian == model::JacobianChoice::Analytic && o.path != model::StructuralPathChoice::Explicit)
+    if (o.jacobian == model::JacobianMethod::Analytic && o.path != model::StructuralPath::Explicit)
       diag.error((*c)["JACOBIAN"].where,
                  c->describe("JACOBIAN") + " = ANALYTIC is available for PATH = EXPLICIT only (use AD or FD)",
                  (*c)["JACOBIAN"].width);
-    if (c->text("TENSION") == "AXIAL") {
+    if (choose(*c, tension_axial_choices())) {
       ac.rotor.extensible = true;
       for (const Card* st : deck.all("BLSTA"))
         if (!st->has("EA"))
           diag.error((*st)["EA"].where, st->describe("EA") + " is required when " + c->describe("TENSION") + " = AXIAL",
                      (*st)["EA"].width);
     }
-    if (c->has("FDSTEP") && o.jacobian != model::JacobianChoice::FiniteDifference)
+    if (c->has("FDSTEP") && o.jacobian != model::JacobianMethod::FiniteDifference)
       diag.warning((*c)["FDSTEP"].where, c->describe("FDSTEP") + " is ignored unless JACOBIAN = FD",
                    (*c)["FDSTEP"].width);
   }
   model::SectionChoice& s = o.section;
   if (const Card* c = deck.first("SECTION")) {
-    const std::string& shape = c->text("SHAPE");
-    s.shape = shape == "BOX" ? model::SectionChoice::Shape::Box
-              : shape == "ELLIPSE" ? model::SectionChoice::Shape::Ellipse
-                                   : model::SectionChoice::Shape::Rectangle;
+    s.shape = choose(*c, section_shape_choices());
     s.width_ratio = c->real("WIDTH");
     s.t1_ratio = c->real("T1");
     s.t2_ratio = c->real("T2");
-    s.composite = c->text("LAYUP") == "COMP";
+    s.composite = choose(*c, section_composite_choices());
     s.ply_angle = c->real("PLY");
-    s.warping = c->text("WARPING") == "BILINEAR";
-    const bool table = c->text("SHEAR") == "TABLE";
+    s.warping = choose(*c, section_warping_choices());
+    const bool table = choose(*c, section_shear_table_choices());
     auto only = [&](bool ok, const char* field, const std::string& rule) {
       if (!ok) diag.error((*c)[field].where, c->describe(field) + " = " + c->text(field) + " " + rule, (*c)[field].width);
     };
@@ -76,7 +68,7 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
       diag.warning(points.front()->where, "SHEARTB cards are ignored unless SECTION SHEAR = TABLE", 7);
     }
   }
-  if (o.path != model::StructuralPathChoice::FullyImplicit && deck.first("SECTION"))
+  if (o.path != model::StructuralPath::FullyImplicit && deck.first("SECTION"))
     diag.warning(deck.first("SECTION")->where, "the SECTION card is used by STRUCT PATH = IMPLICIT only", 7);
 
   for (const Card* c : deck.all("STATIC")) {

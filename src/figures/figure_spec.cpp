@@ -1,4 +1,5 @@
 #include "figures/figure_spec.hpp"
+#include "deck/letter_case.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -24,6 +25,9 @@
 
 namespace imra::figures {
 
+using deck::lower;
+using deck::upper;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -31,14 +35,6 @@ using deck::Card;
 using deck::Diagnostics;
 using deck::FieldValue;
 
-std::string lower(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-std::string upper(std::string s) {
-  for (auto& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
 
 std::string unquote(const std::string& s) {
   if (s.size() >= 2 && s.front() == '\'' && s.back() == '\'') return s.substr(1, s.size() - 2);

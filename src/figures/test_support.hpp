@@ -2,7 +2,6 @@
 // Helpers of the imra_figures tests: a small results file, temporary folders,
 // PNG reading (pixels and text chunks), running the imra executable.
 #include <gtest/gtest.h>
-#include <png.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "plot/figure.hpp"
+#include "plot/png_reader.hpp"
 
 namespace imra::figures::test {
 
@@ -122,53 +122,9 @@ inline std::string slurp(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-struct Png {
-  int width = 0, height = 0, channels = 0;
-  std::vector<unsigned char> pixels;
-  std::vector<std::pair<std::string, std::string>> text;  // in file order
-  std::string get(const std::string& key) const {
-    for (const auto& [k, v] : text)
-      if (k == key) return v;
-    return "<missing>";
-  }
-};
-
-struct PngBytes {
-  std::string data;
-  size_t pos = 0;
-};
-
-inline void png_read_memory(png_structp png, png_bytep out, png_size_t n) {
-  auto* b = static_cast<PngBytes*>(png_get_io_ptr(png));
-  if (b->pos + n > b->data.size()) png_error(png, "truncated PNG");
-  std::copy(b->data.begin() + static_cast<long>(b->pos), b->data.begin() + static_cast<long>(b->pos + n), out);
-  b->pos += n;
-}
-
-// Decodes a PNG file (read into memory first, so no FILE* lives across setjmp).
-inline Png read_png(const std::string& path) {
-  Png out;
-  PngBytes bytes{slurp(path), 0};
-  if (bytes.data.size() < 8) return out;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    return Png{};
-  }
-  png_set_read_fn(png, &bytes, png_read_memory);
-  png_read_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  out.width = static_cast<int>(png_get_image_width(png, info));
-  out.height = static_cast<int>(png_get_image_height(png, info));
-  out.channels = png_get_channels(png, info);
-  png_bytepp rows = png_get_rows(png, info);
-  for (int r = 0; r < out.height; ++r) out.pixels.insert(out.pixels.end(), rows[r], rows[r] + out.width * out.channels);
-  png_textp texts = nullptr;
-  const int n = png_get_text(png, info, &texts, nullptr);
-  for (int i = 0; i < n; ++i) out.text.emplace_back(texts[i].key, texts[i].text);
-  png_destroy_read_struct(&png, &info, nullptr);
-  return out;
-}
+// The one PNG reader of the tests (plot/png_reader.hpp).
+using Png = plot::DecodedPng;
+inline Png read_png(const std::string& path) { return plot::read_png(slurp(path)); }
 
 struct RunResult {
   int code = -1;

@@ -7,22 +7,32 @@
 
 namespace imra::model {
 
-enum class StructuralPathChoice { Explicit, SemiImplicit, FullyImplicit };
-enum class JacobianChoice { Automatic, FiniteDifference, Analytic };
+// The structural path and the Jacobian method (STRUCT PATH, JACOBIAN): one enum each,
+// used by the deck builder, the structural operator (structure/) and the solvers.
+enum class StructuralPath { Explicit, SemiImplicit, FullyImplicit };
+enum class JacobianMethod { Automatic, FiniteDifference, Analytic };
 
-inline const char* path_choice_name(StructuralPathChoice p) {
+inline const char* path_name(StructuralPath p) {
   switch (p) {
-    case StructuralPathChoice::Explicit: return "explicit";
-    case StructuralPathChoice::SemiImplicit: return "semi-implicit";
-    case StructuralPathChoice::FullyImplicit: return "fully implicit";
+    case StructuralPath::Explicit: return "explicit";
+    case StructuralPath::SemiImplicit: return "semi-implicit";
+    case StructuralPath::FullyImplicit: return "fully implicit";
   }
   return "?";
 }
-inline const char* jacobian_choice_name(JacobianChoice j) {
+inline const char* jacobian_name(JacobianMethod j) {
   switch (j) {
-    case JacobianChoice::Automatic: return "AD";
-    case JacobianChoice::FiniteDifference: return "FD";
-    case JacobianChoice::Analytic: return "analytic";
+    case JacobianMethod::Automatic: return "automatic differentiation";
+    case JacobianMethod::FiniteDifference: return "finite differences";
+    case JacobianMethod::Analytic: return "analytic";
+  }
+  return "?";
+}
+inline const char* jacobian_abbreviation(JacobianMethod j) {
+  switch (j) {
+    case JacobianMethod::Automatic: return "AD";
+    case JacobianMethod::FiniteDifference: return "FD";
+    case JacobianMethod::Analytic: return "analytic";
   }
   return "?";
 }
@@ -41,8 +51,8 @@ struct SectionChoice {
 };
 
 struct StructuralOptions {
-  StructuralPathChoice path = StructuralPathChoice::FullyImplicit;
-  JacobianChoice jacobian = JacobianChoice::Automatic;
+  StructuralPath path = StructuralPath::FullyImplicit;
+  JacobianMethod jacobian = JacobianMethod::Automatic;
   double fd_step = 0.0;  // 0: the default rule
   SectionChoice section;
 };

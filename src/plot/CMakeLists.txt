@@ -28,6 +28,7 @@ target_include_directories(imra_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(imra_plot PRIVATE ${OSMESA_INCLUDE_DIR})
 target_compile_features(imra_plot PUBLIC cxx_std_20)
 # osmesa.pc lists only -lOSMesa: libOSMesa carries its own GL entry points.
+target_link_libraries(imra_plot PUBLIC imra_io)
 target_link_libraries(imra_plot PRIVATE PNG::PNG Freetype::Freetype ${OSMESA_LIBRARY})
 
 add_executable(imra_plot_examples plot_examples.cpp)

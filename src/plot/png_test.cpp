@@ -1,5 +1,5 @@
 // PNG output: round trip through libpng, text chunks, determinism, atomic write.
-#include <png.h>
+#include "plot/png_reader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -33,42 +33,13 @@ Figure small_figure() {
   return fig;
 }
 
-struct ReadPng {
-  int width = 0, height = 0, channels = 0;
-  std::vector<unsigned char> rgb;
-  std::map<std::string, std::string> text;
-};
-
-ReadPng read_png(const std::string& path) {
-  ReadPng out;
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) return out;
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    std::fclose(f);
-    return ReadPng{};
-  }
-  png_init_io(png, f);
-  png_read_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
-  out.width = static_cast<int>(png_get_image_width(png, info));
-  out.height = static_cast<int>(png_get_image_height(png, info));
-  out.channels = png_get_channels(png, info);
-  png_bytepp rows = png_get_rows(png, info);
-  for (int r = 0; r < out.height; ++r) out.rgb.insert(out.rgb.end(), rows[r], rows[r] + out.width * out.channels);
-  png_textp texts = nullptr;
-  const int n = png_get_text(png, info, &texts, nullptr);
-  for (int i = 0; i < n; ++i) out.text[texts[i].key] = texts[i].text;
-  png_destroy_read_struct(&png, &info, nullptr);
-  std::fclose(f);
-  return out;
-}
-
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
+
+// The one PNG reader of the tests.
+DecodedPng read_png_file(const std::string& path) { return read_png(slurp(path)); }
 
 class PngTest : public ::testing::Test {
  protected:
@@ -89,20 +60,20 @@ TEST_F(PngTest, RoundTripKeepsSizePixelsAndTextChunks) {
   meta.text = {{"deck", "decks/bo105.deck"}, {"deck-sha256", std::string(64, 'a')}, {"imra-version", "0.1.0"},
                {"Comment", "\xCF\x88 sweep"}};  // non-ASCII value goes to iTXt
   render_png(fig, path, meta);
-  const ReadPng png = read_png(path);
+  const DecodedPng png = read_png_file(path);
   ASSERT_EQ(png.width, 320);
   ASSERT_EQ(png.height, 240);
   ASSERT_EQ(png.channels, 3);
-  EXPECT_EQ(png.text.at("deck"), "decks/bo105.deck");
-  EXPECT_EQ(png.text.at("deck-sha256"), std::string(64, 'a'));
-  EXPECT_EQ(png.text.at("imra-version"), "0.1.0");
-  EXPECT_EQ(png.text.at("Comment"), "\xCF\x88 sweep");
+  EXPECT_EQ(png.get("deck"), "decks/bo105.deck");
+  EXPECT_EQ(png.get("deck-sha256"), std::string(64, 'a'));
+  EXPECT_EQ(png.get("imra-version"), "0.1.0");
+  EXPECT_EQ(png.get("Comment"), "\xCF\x88 sweep");
   const Image img = render(fig);
-  ASSERT_EQ(png.rgb.size(), 320u * 240u * 3u);
-  for (std::size_t i = 0, j = 0; i < png.rgb.size(); i += 3, j += 4) {
-    ASSERT_EQ(png.rgb[i], img.rgba[j]);
-    ASSERT_EQ(png.rgb[i + 1], img.rgba[j + 1]);
-    ASSERT_EQ(png.rgb[i + 2], img.rgba[j + 2]);
+  ASSERT_EQ(png.pixels.size(), 320u * 240u * 3u);
+  for (std::size_t i = 0, j = 0; i < png.pixels.size(); i += 3, j += 4) {
+    ASSERT_EQ(png.pixels[i], img.rgba[j]);
+    ASSERT_EQ(png.pixels[i + 1], img.rgba[j + 1]);
+    ASSERT_EQ(png.pixels[i + 2], img.rgba[j + 2]);
   }
   // Only the final file is left behind.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1);
@@ -123,7 +94,7 @@ TEST_F(PngTest, ReplacesAnExistingFile) {
   const std::string path = (dir_ / "fig.png").string();
   std::ofstream(path) << "old";
   render_png(small_figure(), path);
-  EXPECT_EQ(read_png(path).width, 320);
+  EXPECT_EQ(read_png_file(path).width, 320);
 }
 
 TEST_F(PngTest, BadTextKeyIsAnErrorAndWritesNothing) {

@@ -1,6 +1,8 @@
 // libpng encoder into memory, atomic file write, and render_png().
 #include "plot/png_writer.hpp"
 
+#include "io/atomic_file.hpp"
+
 #include <png.h>
 #include <unistd.h>
 
@@ -111,29 +113,14 @@ std::vector<unsigned char> encode_png(const Image& img, const PngMetadata& meta)
   return bytes;
 }
 
-void write_file_atomically(const std::string& path, const std::vector<unsigned char>& bytes) {
-  const std::string tmp = path + ".partial-" + std::to_string(::getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr)
-    throw Error("plot: cannot create " + tmp + " (for " + path + "): " + std::strerror(errno));
-  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const int err = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!wrote || !closed) {
-    std::remove(tmp.c_str());
-    throw Error("plot: cannot write " + tmp + ": " + std::strerror(wrote ? errno : err));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::remove(tmp.c_str());
-    throw Error("plot: cannot rename " + tmp + " to " + path + ": " + ec.message());
-  }
-}
-
 void render_png(const Figure& fig, const std::string& path, const PngMetadata& meta) {
   const Image img = render(fig);
-  write_file_atomically(path, encode_png(img, meta));
+  const std::vector<unsigned char> bytes = encode_png(img, meta);
+  try {
+    io::write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  } catch (const std::runtime_error& e) {
+    throw Error(std::string("plot: ") + e.what());
+  }
 }
 
 }  // namespace imra::plot

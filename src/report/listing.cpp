@@ -91,8 +91,8 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
                            "semi-implicit (moderate deflection, numeric moments in Eq. 11)",
                            "fully implicit (exact kinematics, section integrals, no ordering)"};
     o << "  structural operator: " << paths[static_cast<int>(so.path)] << "; Jacobian "
-      << model::jacobian_choice_name(so.jacobian) << "\n";
-    if (so.path == model::StructuralPathChoice::FullyImplicit) {
+      << model::jacobian_abbreviation(so.jacobian) << "\n";
+    if (so.path == model::StructuralPath::FullyImplicit) {
       const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
       o << "  section: " << shapes[static_cast<int>(so.section.shape)] << ", width " << so.section.width_ratio
         << " chord" << (so.section.composite ? ", composite laminae, ply " + f("%.1f", so.section.ply_angle * 180 / std::numbers::pi) + " deg" : std::string())

@@ -110,8 +110,8 @@ json results_json(const CaseResults& r) {
     }
     j["fan_plot"] = {{"speed_ratio", r.fan->speed_ratio}, {"curves", curves}};
   }
-  j["structural_operator"] = {{"path", model::path_choice_name(r.analysis.structure.path)},
-                              {"jacobian", model::jacobian_choice_name(r.analysis.structure.jacobian)}};
+  j["structural_operator"] = {{"path", model::path_name(r.analysis.structure.path)},
+                              {"jacobian", model::jacobian_abbreviation(r.analysis.structure.jacobian)}};
   if (!r.statics.empty()) {
     json st = json::array();
     auto one = [&](const solve::StaticResult& s) {

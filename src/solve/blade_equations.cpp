@@ -50,7 +50,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
   airfoil_.table = aero.table;
   airfoil_.tip_mach = aero.tip_mach;
   airfoil_.noncirculatory = aero.noncirculatory;
-  fd_ = structure.jacobian == model::JacobianChoice::FiniteDifference;
+  fd_ = structure.jacobian == model::JacobianMethod::FiniteDifference;
   fd_step_ = structure.fd_step;
 
   const fem::BladeMatrices& bm = modes.matrices;

@@ -93,7 +93,7 @@ TEST(BladeEquations, VacuumLinearizationRecoversRotatingModes) {
     AeroOptions ao;
     ao.aerodynamics = false;
     model::StructuralOptions so;
-    for (auto path : {model::StructuralPathChoice::Explicit, model::StructuralPathChoice::FullyImplicit}) {
+    for (auto path : {model::StructuralPath::Explicit, model::StructuralPath::FullyImplicit}) {
       so.path = path;
       BladeEquations eq(s.rotor, s.modes, s.basis, 8, so, ao);
       const int n = eq.size();
@@ -116,7 +116,7 @@ TEST(BladeEquations, VacuumLinearizationRecoversRotatingModes) {
       EXPECT_GT(KI.norm(), 0.5);
       EXPECT_LT((L.M - Eigen::MatrixXd::Identity(n, n) - R).norm(), 1e-10) << "pitch " << pitch;
       EXPECT_LT((L.K - KS - (KI - Rk)).norm(), 1e-10 * KI.norm()) << "pitch " << pitch << "\n" << L.K - KS - KI + Rk;
-      if (path == model::StructuralPathChoice::Explicit) {
+      if (path == model::StructuralPath::Explicit) {
         const Eigen::MatrixXd W2 =
             Eigen::VectorXd::Map(eq.mode_frequencies().data(), n).array().square().matrix().asDiagonal();
         EXPECT_LT((L.K - W2 + Rk).norm(), 1e-9 * W2.norm());
@@ -171,7 +171,7 @@ TEST(BladeEquations, PreconeGivesGyroscopicCoriolisCoupling) {
 TEST(BladeEquations, AutomaticJacobiansMatchCentralDifferencesInForwardFlight) {
   const BladeSetup s = make(coupled_blade(0.01, 0.03), 0.1);
   model::StructuralOptions so;
-  so.path = model::StructuralPathChoice::FullyImplicit;
+  so.path = model::StructuralPath::FullyImplicit;
   BladeEquations eq(s.rotor, s.modes, s.basis, 8, so, {});
   const int n = eq.size();
   FlightState f;
@@ -207,7 +207,7 @@ TEST(BladeEquations, AutomaticJacobiansMatchCentralDifferencesInForwardFlight) {
 TEST(BladeEquations, StateFormIsTheEquationsInFirstOrder) {
   const BladeSetup s = make(coupled_blade(0.01, 0.03), 0.1);
   model::StructuralOptions so;
-  so.path = model::StructuralPathChoice::FullyImplicit;
+  so.path = model::StructuralPath::FullyImplicit;
   BladeEquations eq(s.rotor, s.modes, s.basis, 8, so, {});
   const int n = eq.size();
   ASSERT_EQ(eq.extra_states(), 0);
@@ -265,8 +265,8 @@ TEST(BladeEquations, C81TableEqualsTheLinearAirfoilBelowStallAndStallsAbove) {
   const aero::AirfoilTable table =
       aero::AirfoilTable::read_c81(std::string(IMRA_SOURCE_DIR) + "/decks/airfoils/synthetic0012.c81");
   model::StructuralOptions so;
-  so.path = model::StructuralPathChoice::Explicit;
-  so.jacobian = model::JacobianChoice::Analytic;
+  so.path = model::StructuralPath::Explicit;
+  so.jacobian = model::JacobianMethod::Analytic;
   AeroOptions with_table;
   with_table.table = &table;
   BladeEquations linear(r, modes, basis, 6, so, {}), tabulated(r, modes, basis, 6, so, with_table);

@@ -144,13 +144,13 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         out.sweep_parameter = "PATH";
         for (int k = 0; k < 3; ++k) {
           PointSetup p = base;
-          p.structure.path = k == 0   ? model::StructuralPathChoice::Explicit
-                             : k == 1 ? model::StructuralPathChoice::SemiImplicit
-                                      : model::StructuralPathChoice::FullyImplicit;
-          if (p.structure.path != model::StructuralPathChoice::Explicit &&
-              p.structure.jacobian == model::JacobianChoice::Analytic)
-            p.structure.jacobian = model::JacobianChoice::Automatic;
-          points.push_back(p), values.push_back(k), labels.push_back(std::string("path ") + model::path_choice_name(p.structure.path));
+          p.structure.path = k == 0   ? model::StructuralPath::Explicit
+                             : k == 1 ? model::StructuralPath::SemiImplicit
+                                      : model::StructuralPath::FullyImplicit;
+          if (p.structure.path != model::StructuralPath::Explicit &&
+              p.structure.jacobian == model::JacobianMethod::Analytic)
+            p.structure.jacobian = model::JacobianMethod::Automatic;
+          points.push_back(p), values.push_back(k), labels.push_back(std::string("path ") + model::path_name(p.structure.path));
         }
         break;
     }

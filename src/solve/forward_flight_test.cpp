@@ -57,8 +57,8 @@ Blade rigid_flapping_blade(double chord, double lock) {
 // The blade equations on the explicit path with analytic Jacobians (the fast one).
 BladeEquations explicit_equations(const Blade& b) {
   model::StructuralOptions so;
-  so.path = model::StructuralPathChoice::Explicit;
-  so.jacobian = model::JacobianChoice::Analytic;
+  so.path = model::StructuralPath::Explicit;
+  so.jacobian = model::JacobianMethod::Analytic;
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, {});
 }
 
@@ -187,12 +187,19 @@ TEST(ForwardFlight, QuasilinearizationConvergesQuadratically) {
   const PeriodicResponse r = quasilinearization(eq, f, zero, o);
   ASSERT_TRUE(r.converged);
   ASSERT_GE(r.history.size(), 3u);
-  for (size_t k = 1; k + 1 < r.history.size(); ++k) {
+  std::string history;
+  for (const auto& h : r.history) history += " " + std::to_string(h.residual);
+  // Every pair of successive residuals in Newton's range (below 0.1, above the
+  // round-off floor 1e-9) must shrink quadratically, and there must be such a pair.
+  int pairs = 0;
+  for (size_t k = 1; k < r.history.size(); ++k) {
     if (r.history[k].residual > 1e-9 && r.history[k - 1].residual < 1e-1) {
+      ++pairs;
       EXPECT_LT(r.history[k].residual, 50.0 * r.history[k - 1].residual * r.history[k - 1].residual)
-          << "iteration " << k;
+          << "iteration " << k << ", residuals" << history;
     }
   }
+  EXPECT_GE(pairs, 1) << "no pair of iterations to check; residuals" << history;
 }
 
 }  // namespace

@@ -20,7 +20,7 @@ model::RotorModel extensible(double ea, double twist = 0.0) {
   r.extensible = true;
   return r;
 }
-model::StructuralOptions options(model::StructuralPathChoice p) {
+model::StructuralOptions options(model::StructuralPath p) {
   model::StructuralOptions o;
   o.path = p;
   return o;
@@ -55,9 +55,9 @@ Eigen::VectorXd state(const fem::BladeMatrices& bm, double eps) {
 // Jacobians agree.
 TEST(AxialOperator, PathsAndJacobiansAgree) {
   const model::RotorModel r = extensible(300.0, -0.14);
-  const BladeStructuralOperator ex(r, 8, options(model::StructuralPathChoice::Explicit), 0.15);
-  const BladeStructuralOperator si(r, 8, options(model::StructuralPathChoice::SemiImplicit), 0.15);
-  const BladeStructuralOperator fi(r, 8, options(model::StructuralPathChoice::FullyImplicit), 0.15);
+  const BladeStructuralOperator ex(r, 8, options(model::StructuralPath::Explicit), 0.15);
+  const BladeStructuralOperator si(r, 8, options(model::StructuralPath::SemiImplicit), 0.15);
+  const BladeStructuralOperator fi(r, 8, options(model::StructuralPath::FullyImplicit), 0.15);
   const Eigen::VectorXd q = state(ex.matrices(), 0.2);
   EXPECT_LT((ex.loads(q) - si.loads(q)).norm(), 1e-14 * si.loads(q).norm());
   const Eigen::MatrixXd Ka = ex.jacobian(q, JacobianMethod::Analytic);
@@ -72,7 +72,7 @@ TEST(AxialOperator, PathsAndJacobiansAgree) {
 // u0 is a static equilibrium: F_S(u0) + K_inertial u0 = f_axial.
 TEST(AxialOperator, StretchedStateIsTheFoundationsPrestress) {
   const model::RotorModel r = extensible(300.0);
-  for (auto path : {model::StructuralPathChoice::Explicit, model::StructuralPathChoice::SemiImplicit}) {
+  for (auto path : {model::StructuralPath::Explicit, model::StructuralPath::SemiImplicit}) {
     const BladeStructuralOperator op(r, 10, options(path), 0.1, 1.0);
     const fem::BladeMatrices& bm = op.matrices();
     Eigen::VectorXd q0(op.size());
@@ -94,8 +94,8 @@ TEST(AxialOperator, StaticsLinearAndElastica) {
   r.extensible = true;
   model::StaticLoadCase small;
   small.tip_fz = 1e-5;
-  for (auto path : {model::StructuralPathChoice::Explicit, model::StructuralPathChoice::SemiImplicit,
-                    model::StructuralPathChoice::FullyImplicit}) {
+  for (auto path : {model::StructuralPath::Explicit, model::StructuralPath::SemiImplicit,
+                    model::StructuralPath::FullyImplicit}) {
     const solve::StaticResult s = solve::solve_static(r, 20, options(path), 0.0, small);
     ASSERT_TRUE(s.converged);
     EXPECT_NEAR(s.tip_w, 1e-5 / 3.0, 1e-7 * 1e-5 / 3.0);
@@ -103,7 +103,7 @@ TEST(AxialOperator, StaticsLinearAndElastica) {
   model::StaticLoadCase big;
   big.tip_fz = 1.0;
   big.steps = 5;
-  const solve::StaticResult s = solve::solve_static(r, 20, options(model::StructuralPathChoice::FullyImplicit), 0.0, big);
+  const solve::StaticResult s = solve::solve_static(r, 20, options(model::StructuralPath::FullyImplicit), 0.0, big);
   ASSERT_TRUE(s.converged);
   EXPECT_NEAR(s.tip_w, 0.301720774, 5e-5 * 0.301720774);
 }

@@ -13,30 +13,6 @@ namespace imra::structure {
 static_assert(kAxialDof0 == fem::kElementDofs && kElementDofs == fem::kElementDofs + 4,
               "the structural element is the foundation's element plus the four axial dofs");
 
-StructuralPath to_structure(model::StructuralPathChoice p) {
-  switch (p) {
-    case model::StructuralPathChoice::Explicit:
-      return StructuralPath::Explicit;
-    case model::StructuralPathChoice::SemiImplicit:
-      return StructuralPath::SemiImplicit;
-    case model::StructuralPathChoice::FullyImplicit:
-      return StructuralPath::FullyImplicit;
-  }
-  return StructuralPath::FullyImplicit;
-}
-
-JacobianMethod to_structure(model::JacobianChoice j) {
-  switch (j) {
-    case model::JacobianChoice::Automatic:
-      return JacobianMethod::Automatic;
-    case model::JacobianChoice::FiniteDifference:
-      return JacobianMethod::FiniteDifference;
-    case model::JacobianChoice::Analytic:
-      return JacobianMethod::Analytic;
-  }
-  return JacobianMethod::Automatic;
-}
-
 const SectionModel* BladeStructuralOperator::section_for(const model::SectionProperties& p,
                                                          const model::SectionChoice& c, bool extensible) {
   const auto key = std::make_tuple(p.ei_flap, p.ei_lag, p.gj, p.chord, extensible ? p.ea : 0.0);
@@ -77,11 +53,11 @@ BladeStructuralOperator::BladeStructuralOperator(const model::RotorModel& rotor,
                                                  const model::StructuralOptions& options, double pitch,
                                                  double speed_ratio)
     : matrices_(fem::assemble_blade(rotor, n_elements, pitch)),
-      op_(make_structural_operator(to_structure(options.path))),
-      method_(to_structure(options.jacobian)),
+      op_(make_structural_operator(options.path)),
+      method_(options.jacobian),
       fd_step_(options.fd_step) {
   if (!op_->supports(method_))
-    throw std::invalid_argument("the " + jacobian_name(method_) + " Jacobian is not available for the " +
+    throw std::invalid_argument(std::string("the ") + jacobian_name(method_) + " Jacobian is not available for the " +
                                 path_name(op_->path()) + " path");
   const fem::BladeMesh& mesh = matrices_.mesh;
   const fem::CentrifugalTension tension(rotor);

@@ -18,8 +18,8 @@
 
 namespace imra::structure {
 
-StructuralPath to_structure(model::StructuralPathChoice p);
-JacobianMethod to_structure(model::JacobianChoice j);
+StructuralPath to_structure(model::StructuralPath p);
+JacobianMethod to_structure(model::JacobianMethod j);
 
 class BladeStructuralOperator {
  public:

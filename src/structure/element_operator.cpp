@@ -6,24 +6,6 @@
 
 namespace imra::structure {
 
-std::string path_name(StructuralPath p) {
-  switch (p) {
-    case StructuralPath::Explicit: return "explicit";
-    case StructuralPath::SemiImplicit: return "semi-implicit";
-    case StructuralPath::FullyImplicit: return "fully implicit";
-  }
-  return "?";
-}
-
-std::string jacobian_name(JacobianMethod j) {
-  switch (j) {
-    case JacobianMethod::Automatic: return "automatic differentiation";
-    case JacobianMethod::FiniteDifference: return "finite differences";
-    case JacobianMethod::Analytic: return "analytic";
-  }
-  return "?";
-}
-
 double default_fd_step() { return std::cbrt(std::numeric_limits<double>::epsilon()); }
 
 void explicit_force_jacobian(const OperatorPoint& p, const LocalKinematics<double>& e, double J[49]) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "model/structural_options.hpp"
 #include "structure/dual_number.hpp"
 #include "structure/explicit_operator_generated.hpp"
 #include "structure/generalized_strains.hpp"
@@ -33,10 +34,11 @@ inline constexpr int kElementDofs = 15;
 inline constexpr int kAxialDof0 = 11;
 using ElementJet = ceres::Jet<double, kElementDofs>;
 
-enum class StructuralPath { Explicit, SemiImplicit, FullyImplicit };
-enum class JacobianMethod { Automatic, FiniteDifference, Analytic };
-std::string path_name(StructuralPath p);
-std::string jacobian_name(JacobianMethod j);
+// The one enum of each (model/structural_options.hpp).
+using model::JacobianMethod;
+using model::StructuralPath;
+using model::jacobian_name;
+using model::path_name;
 
 // Data of one quadrature point of an element (computed once per element and pitch).
 struct OperatorPoint {

@@ -1,6 +1,8 @@
 // Tests of structure/section_geometry.hpp and structure/section_integrals.hpp.
 #include "structure/section_integrals.hpp"
 
+#include "fem/gauss_quadrature.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,34 +13,10 @@
 namespace imra::structure {
 namespace {
 
-// Gauss-Legendre nodes and weights on [0, 1] (Newton on P_n), test reference only.
-void gauss_legendre01(int n, std::vector<double>& x, std::vector<double>& w) {
-  x.assign(n, 0.0);
-  w.assign(n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    double t = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
-    double dp = 0.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = t;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2.0 * k - 1.0) * t * p1 - (k - 1.0) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (t * p1 - p0) / (t * t - 1.0);
-      const double dt = p1 / dp;
-      t -= dt;
-      if (std::abs(dt) < 1e-16) break;
-    }
-    x[i] = 0.5 * (1.0 - t);
-    w[i] = 1.0 / ((1.0 - t * t) * dp * dp);  // = (2/((1-t^2) P'^2)) / 2
-  }
-}
-
-// Integral of y^p z^q over a triangle by a collapsed (Duffy) tensor Gauss rule.
 double triangle_quadrature(Point2 a, Point2 b, Point2 c, int p, int q) {
-  std::vector<double> x, w;
-  gauss_legendre01(10, x, w);
+  // the one Gauss-Legendre rule (fem/gauss_quadrature.hpp, tested against closed forms there)
+  const std::vector<double>& x = fem::gauss_legendre(10).points;
+  const std::vector<double>& w = fem::gauss_legendre(10).weights;
   const double det = std::abs((b.y - a.y) * (c.z - b.z) - (b.z - a.z) * (c.y - b.y));
   double sum = 0.0;
   for (std::size_t i = 0; i < x.size(); ++i) {

@@ -1,4 +1,4 @@
-// Tests of the three structural paths (issue 3 section 5): agreement of the
+// Tests of the three structural paths (doc/theory/structural-operator.md): agreement of the
 // explicit and semi-implicit paths, Jacobians, the small-deflection limit of
 // the fully implicit path, linearisation against the foundation's stiffness,
 // sections, and statics against linear beam theory.
@@ -23,17 +23,17 @@ namespace {
 
 model::RotorModel baseline(double twist = 0.0) { return model::baseline_rotor(twist); }
 
-model::StructuralOptions options(model::StructuralPathChoice path,
-                                 model::JacobianChoice jac = model::JacobianChoice::Automatic) {
+model::StructuralOptions options(model::StructuralPath path,
+                                 model::JacobianMethod jac = model::JacobianMethod::Automatic) {
   model::StructuralOptions o;
   o.path = path;
   o.jacobian = jac;
   return o;
 }
 
-const model::StructuralPathChoice kPaths[] = {model::StructuralPathChoice::Explicit,
-                                              model::StructuralPathChoice::SemiImplicit,
-                                              model::StructuralPathChoice::FullyImplicit};
+const model::StructuralPath kPaths[] = {model::StructuralPath::Explicit,
+                                              model::StructuralPath::SemiImplicit,
+                                              model::StructuralPath::FullyImplicit};
 
 // A smooth deflected shape of amplitude `eps` on the free dofs: nodal values and
 // slopes of v = eps a x^2, w = eps b x^2 (1 + x), phi = eps c x.
@@ -96,8 +96,8 @@ TEST(GeneralizedStrains, AgreeWithTransformationMatrix) {
 TEST(StructuralOperator, ExplicitEqualsSemiImplicitAndJacobiansAgree) {
   const model::RotorModel r = baseline(-8.0 * std::numbers::pi / 180);
   const double pitch = 0.15;
-  const BladeStructuralOperator ex(r, 10, options(model::StructuralPathChoice::Explicit), pitch);
-  const BladeStructuralOperator si(r, 10, options(model::StructuralPathChoice::SemiImplicit), pitch);
+  const BladeStructuralOperator ex(r, 10, options(model::StructuralPath::Explicit), pitch);
+  const BladeStructuralOperator si(r, 10, options(model::StructuralPath::SemiImplicit), pitch);
   for (double eps : {0.01, 0.1, 0.3}) {
     const Eigen::VectorXd q = shape(ex.matrices(), eps);
     const Eigen::VectorXd fe = ex.loads(q), fs = si.loads(q);
@@ -116,7 +116,7 @@ TEST(StructuralOperator, ExplicitEqualsSemiImplicitAndJacobiansAgree) {
 TEST(StructuralOperator, FullyImplicitStructuredJacobianEqualsJet) {
   const model::RotorModel r = baseline(-8.0 * std::numbers::pi / 180);
   for (int variant = 0; variant < 3; ++variant) {
-    model::StructuralOptions o = options(model::StructuralPathChoice::FullyImplicit);
+    model::StructuralOptions o = options(model::StructuralPath::FullyImplicit);
     if (variant > 0) {
       o.section.shape = model::SectionChoice::Shape::Box;
       o.section.composite = true;
@@ -149,7 +149,7 @@ TEST(StructuralOperator, FullyImplicitStructuredJacobianEqualsJet) {
 // AD and FD Jacobians of the fully implicit path agree (FD to 1e-5).
 TEST(StructuralOperator, FullyImplicitJacobians) {
   const model::RotorModel r = baseline(-8.0 * std::numbers::pi / 180);
-  const BladeStructuralOperator fi(r, 6, options(model::StructuralPathChoice::FullyImplicit), 0.15);
+  const BladeStructuralOperator fi(r, 6, options(model::StructuralPath::FullyImplicit), 0.15);
   const Eigen::VectorXd q = shape(fi.matrices(), 0.2);
   EXPECT_LT(rel(fi.jacobian(q, JacobianMethod::FiniteDifference), fi.jacobian(q, JacobianMethod::Automatic)), 1e-5);
 }
@@ -164,7 +164,7 @@ TEST(StructuralOperator, LinearisationIsTheFoundationStiffness) {
     for (auto path : kPaths) {
       const BladeStructuralOperator op(r, 10, options(path), pitch);
       const Eigen::VectorXd z = Eigen::VectorXd::Zero(op.size());
-      EXPECT_LT(rel(op.jacobian(z), K0), 1e-12) << structure::path_name(to_structure(path)) << " pitch " << pitch;
+      EXPECT_LT(rel(op.jacobian(z), K0), 1e-12) << structure::path_name(path) << " pitch " << pitch;
       EXPECT_LT(op.loads(z).norm(), 1e-15);
     }
   }
@@ -176,8 +176,8 @@ TEST(StructuralOperator, LinearisationIsTheFoundationStiffness) {
 // loads falls like eps^2 (slope 2; doc/theory/structural-operator.md).
 TEST(StructuralOperator, FullyImplicitTendsToSemiImplicit) {
   const model::RotorModel r = baseline();
-  const BladeStructuralOperator fi(r, 10, options(model::StructuralPathChoice::FullyImplicit), 0.1);
-  const BladeStructuralOperator si(r, 10, options(model::StructuralPathChoice::SemiImplicit), 0.1);
+  const BladeStructuralOperator fi(r, 10, options(model::StructuralPath::FullyImplicit), 0.1);
+  const BladeStructuralOperator si(r, 10, options(model::StructuralPath::SemiImplicit), 0.1);
   std::vector<double> d;
   for (double eps : {0.04, 0.02, 0.01, 0.005}) {
     const Eigen::VectorXd q = shape(fi.matrices(), eps);

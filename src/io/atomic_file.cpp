@@ -1,4 +1,4 @@
-#include "report/atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <unistd.h>
 
-namespace imra::report {
+namespace imra::io {
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
+void write_file_atomically(const std::string& path, std::string_view contents) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const std::string tmp = (target.parent_path() / ("." + target.filename().string() + ".tmp" +
@@ -32,4 +32,4 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   }
 }
 
-}  // namespace imra::report
+}  // namespace imra::io
