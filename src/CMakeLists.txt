@@ -38,6 +38,8 @@ add_library(imra_core
   solve/linear_periodic.cpp
   solve/quasilinearization.cpp
   solve/stability.cpp
+  solve/exponent_labels.cpp
+  solve/basis_convergence.cpp
   solve/time_integration.cpp
   solve/forward_flight.cpp
   fem/displacement_field.cpp
@@ -46,6 +48,7 @@ add_library(imra_core
   structure/blade_structural_operator.cpp
   report/atomic_file.cpp
   report/listing.cpp
+  report/basis_convergence_report.cpp
   report/results_json.cpp
   report/run_case.cpp
   report/forward_flight_report.cpp

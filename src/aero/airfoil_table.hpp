@@ -71,7 +71,11 @@ class AirfoilTable {
   template <typename T>
   AirfoilCoefficientsT<T> coefficients(const T& alpha, const T& mach) const;
 
-  bool covers_full_circle() const { return full_circle_; }  // alpha spans [-180, 180] deg in all three blocks
+  bool covers_full_circle() const { return full_circle_; }
+  // The most Mach numbers of the three blocks (1: the table does not depend on Mach).
+  std::size_t mach_count() const {
+    return std::max({lift_.mach.size(), drag_.mach.size(), moment_.mach.size()});
+  }  // alpha spans [-180, 180] deg in all three blocks
 
  private:
   template <typename T>

@@ -1,5 +1,6 @@
 #include "aero/inflow.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -42,6 +43,30 @@ DreesCoefficients drees_coefficients(double mu, double lambda) {
   }
   k.ky = -2.0 * mu;
   return k;
+}
+
+double blade_element_thrust_at_zero_inflow(const model::RotorModel& rotor, double theta0) {
+  // Composite Simpson on each piece between property stations (the integrand is a
+  // polynomial of degree <= 4 there for linear chord and twist: exact).
+  std::vector<double> cuts = rotor.blade.breakpoints(rotor.root_offset, 1.0);
+  cuts.push_back(rotor.root_offset);
+  cuts.push_back(1.0);
+  std::sort(cuts.begin(), cuts.end());
+  auto f = [&](double x) {
+    const model::SectionProperties p = rotor.blade.at(x);
+    return p.chord * x * x * (theta0 + p.twist);
+  };
+  double sum = 0.0;
+  for (size_t k = 1; k < cuts.size(); ++k) {
+    const double a = cuts[k - 1], b = cuts[k];
+    if (!(b > a)) continue;
+    constexpr int n = 8;  // intervals, even
+    const double h = (b - a) / n;
+    double s = f(a) + f(b);
+    for (int i = 1; i < n; ++i) s += (i % 2 ? 4.0 : 2.0) * f(a + i * h);
+    sum += s * h / 3.0;
+  }
+  return rotor.n_blades * rotor.airfoil.lift_slope * sum / (2.0 * std::numbers::pi);
 }
 
 double drees_inflow(const DreesCoefficients& k, double l0, double r, double psi) {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "model/rotor_model.hpp"
+
 namespace imra::aero {
 
 struct UniformInflow {
@@ -27,6 +29,12 @@ struct DreesCoefficients {
   double kx = 0.0, ky = 0.0, wake_skew = 0.0;  // wake skew angle chi, rad
 };
 DreesCoefficients drees_coefficients(double advance_ratio, double lambda);
+
+// The blade-element thrust coefficient of the rotor at collective theta0 (rad), zero
+// inflow, no flapping, the linear airfoil:
+//   C_T0 = N_b / (2 pi) int_e^1 a c(x) x^2 (theta0 + twist(x)) dx
+// (doc/theory/inflow.md): the momentum inflow of a prescribed-pitch hover needs C_T0 > 0.
+double blade_element_thrust_at_zero_inflow(const model::RotorModel& rotor, double theta0);
 
 // lambda_i at (r / R, psi) for the linear inflow.
 double drees_inflow(const DreesCoefficients& k, double lambda_i0, double r, double psi);

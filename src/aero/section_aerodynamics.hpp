@@ -53,6 +53,10 @@ struct AirfoilModel {
   const AirfoilTable* table = nullptr;  // C81 table (stall, compressibility); null: linear
   double tip_mach = 0.0;                // Omega R / speed of sound (tables only)
   bool noncirculatory = true;
+  // Strip-theory variants (doc/theory/aerodynamic-operator.md, "Variants"):
+  bool quarter_chord = false;  // angle of attack at the quarter chord (no pitch-rate term), not 3/4
+  bool reverse_flow = true;    // false: alpha = atan(W3 / |W2|), the normal-flow lift continued
+  bool radial_drag = false;    // the spanwise drag 1/2 rho c |W| cd W1 along t1
 };
 
 // The linear airfoil: cl = a alpha_e with alpha_e the angle measured from the
@@ -106,14 +110,19 @@ inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s,
   using std::atan2;
   using std::sqrt;
   constexpr double pi = 3.14159265358979323846;
-  const double c = s.chord, eta_ac = s.xa, eta_34 = s.xa - 0.5 * c, eta_mid = s.xa - 0.25 * c;
+  const double c = s.chord, eta_ac = s.xa, eta_34 = af.quarter_chord ? s.xa : s.xa - 0.5 * c,
+               eta_mid = s.xa - 0.25 * c;
   const Vec3<T> t1 = inertia::value(d.t1), t2 = inertia::value(d.t2), t3 = inertia::value(d.t3);
 
   // Circulatory loads from the 3/4-chord velocity.
   const PointVelocity<T> w34 = relative_air_velocity(d, eta_34, fs, psi);
   const T W2 = dot(w34.w, t2), W3 = dot(w34.w, t3);
   const T W = sqrt(W2 * W2 + W3 * W3);
-  const T alpha = atan2(W3, -W2);
+  // Reversed flow neglected: the normal-flow angle continued, alpha = atan(W3 / |W2|), so that
+  // the normal force is 1/2 rho a c (-W2) W3 (the classical U_T (U_T theta - U_P), U_T < 0 allowed).
+  using std::abs;
+  using std::atan;
+  const T alpha = af.reverse_flow ? atan2(W3, -W2) : atan2(W3, T(abs(W2)));
   AirfoilCoefficientsT<T> k;
   if (af.table) k = af.table->coefficients(alpha, T(W * af.tip_mach));
   else k = linear_coefficients(af.linear, alpha);
@@ -121,6 +130,9 @@ inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s,
   const T qw = 0.5 * air_density * c * W;  // 1/2 rho c |W|
   Vec3<T> force = add(scale(k.cl, add(scale(W3, t2), scale(-W2, t3))), scale(k.cd, add(scale(W2, t2), scale(W3, t3))));
   force = scale(qw, force);
+  // Radial drag: the profile drag along the relative wind's spanwise component W1 = W.t1,
+  // at the magnitude |W| of the section-plane flow (Johnson, Helicopter Theory, 5-2).
+  if (af.radial_drag) force = add(force, scale(qw * k.cd * dot(w34.w, t1), t1));
   T moment = qw * W * c * k.cm;  // about t1 at the aerodynamic centre
 
   // Non-circulatory loads at mid-chord.

@@ -173,13 +173,20 @@ std::vector<CardSpec> declare() {
   r.push_back({"MODES", "Rotating coupled normal modes kept in the modal basis.",
                "Free vibration in vacuum at the given collective pitch. The basis keeps the lowest NLAG lag, "
                "NFLAP flap and NTORS torsion modes (classified by kinetic-energy fractions); the listing "
-               "prints the lowest NPRINT modes.",
+               "prints the lowest NPRINT modes. CHECK YES (with FLOQUET) re-solves every stability point with "
+               "two enlarged bases, CHKADD more modes of each kind and again, and tabulates Re eta of each mode "
+               "for each basis; a mode whose Re eta moves by more than CHKTOL (relative, against the largest "
+               "basis; absolute below 1e-4 per rev) between the deck's basis and the largest is warned about "
+               "in the listing and on stderr (doc/theory/modal-basis-convergence.md).",
                CardKind::Data, false, 0,
                {integer("NLAG", "Lag modes kept.").def("2").ge(0).le(20),
                 integer("NFLAP", "Flap modes kept.").def("3").ge(0).le(20),
                 integer("NTORS", "Torsion modes kept.").def("1").ge(0).le(20),
                 real("PITCH", D::Angle, "Collective pitch at which the modes are computed.").def("0.0").ge(-30).le(30),
-                integer("NPRINT", "Modes printed in the listing.").def("10").ge(1).le(100)}});
+                integer("NPRINT", "Modes printed in the listing.").def("10").ge(1).le(100),
+                choice("CHECK", {"YES", "NO"}, "Convergence of the exponents with the basis.").def("NO"),
+                integer("CHKADD", "Modes of each kind added per enlarged basis (CHECK).").def("1").ge(1).le(10),
+                real("CHKTOL", D::None, "Tolerated relative change of Re eta (CHECK).").def("0.02").gt(0).le(1)}});
 
   r.push_back({"FANPLOT", "Fan (Campbell) diagram data: frequencies against rotor speed.",
                "Rotating frequencies for rotor speeds from OMIN to OMAX times the nominal speed, in NSTEP "

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "aero/airfoil_table.hpp"
+#include "aero/inflow.hpp"
 
 namespace imra::deck {
 
@@ -28,9 +29,17 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                                : model::TrimKind::Prescribed;
   t.target = trim->text("TARGET") == "MOMENT" ? model::WindTunnelTarget::HubMoments : model::WindTunnelTarget::Flapping;
   const std::string& inflow = trim->text("INFLOW");
-  t.inflow = inflow == "DREES" ? model::InflowModel::Drees
-             : inflow == "NONE" ? model::InflowModel::None
-                                : model::InflowModel::Uniform;
+  t.inflow = inflow == "DREES"   ? model::InflowModel::Drees
+             : inflow == "NONE"  ? model::InflowModel::None
+             : inflow == "GIVEN" ? model::InflowModel::Given
+                                 : model::InflowModel::Uniform;
+  if (trim->has("LAMBDA")) t.given_inflow = trim->real("LAMBDA");
+  if (trim->has("LAMBDA") && t.inflow != model::InflowModel::Given)
+    diag.warning((*trim)["LAMBDA"].where, trim->describe("LAMBDA") + " is used with INFLOW = GIVEN only",
+                 (*trim)["LAMBDA"].width);
+  if (!trim->has("LAMBDA") && t.inflow == model::InflowModel::Given)
+    diag.error((*trim)["LAMBDA"].where, trim->describe("LAMBDA") + " is required with INFLOW = GIVEN (the uniform "
+               "induced inflow lambda_i / (Omega R))", (*trim)["LAMBDA"].width);
   t.flat_plate = trim->real("FLATPL");
   t.x_cg = nd(*trim, "XCG");
   t.h_cg = nd(*trim, "HCG");
@@ -44,13 +53,9 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                std::string("TRIM KIND = ") + kind + " needs the thrust (weight) coefficient: FLIGHT field 3 (CT)",
                flight ? (*flight)["CT"].width : 4);
   if (flight && flight->has("CT")) t.weight_coefficient = flight->real("CT");
-  if (t.kind == model::TrimKind::Prescribed && t.inflow != model::InflowModel::None && ff.advance_ratio == 0.0)
-    diag.warning(trim->where,
-                 "TRIM KIND = PRESCR in hover solves the inflow from the thrust; with no thrust the inflow equation is "
-                 "singular (use INFLOW NONE)",
-                 4);
-  if (t.inflow == model::InflowModel::None && t.kind != model::TrimKind::Prescribed)
-    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = NONE is for KIND = PRESCR only",
+  if ((t.inflow == model::InflowModel::None || t.inflow == model::InflowModel::Given) &&
+      t.kind != model::TrimKind::Prescribed)
+    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = " + inflow + " is for KIND = PRESCR only",
                (*trim)["INFLOW"].width);
   if (const Card* c = deck.first("CONTROL")) {
     t.theta0 = c->real("THETA0");
@@ -59,6 +64,17 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   } else if (t.kind == model::TrimKind::Prescribed) {
     diag.error(trim->where, "TRIM KIND = PRESCR needs a CONTROL card with the prescribed pitch", 4);
   }
+  // Momentum inflow in hover at prescribed pitch: lambda_i^2 = C_T / 2 has no positive root
+  // and a singular derivative when the blade makes no thrust at zero inflow
+  // (doc/theory/inflow.md, "Prescribed controls in hover").
+  if (t.kind == model::TrimKind::Prescribed &&
+      (t.inflow == model::InflowModel::Uniform || t.inflow == model::InflowModel::Drees) && ff.advance_ratio == 0.0 &&
+      !(aero::blade_element_thrust_at_zero_inflow(ac.rotor, t.theta0) > 0.0))
+    diag.warning(trim->where,
+                 "TRIM KIND = PRESCR in hover solves the inflow from the thrust, but the prescribed pitch makes no "
+                 "thrust at zero inflow (blade-element estimate C_T <= 0): the inflow equation is singular (use "
+                 "INFLOW NONE or GIVEN, or a positive collective)",
+                 4);
 
   if (const Card* r = deck.first("PERIOD")) {
     const std::string& m = r->text("METHOD");
@@ -84,19 +100,26 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     ff.aero.tip_loss = a->real("TIPLOSS");
     ff.aero.tip_mach = a->real("MTIP");
     ff.aero.noncirculatory = a->text("NONCIRC") != "NO";
+    ff.aero.quarter_chord = a->text("AOAPT") == "C14";
+    ff.aero.reverse_flow = a->text("REVFLOW") != "NO";
+    ff.aero.radial_drag = a->text("RADDRAG") == "YES";
     if (a->has("FILE")) {
       const std::filesystem::path base = std::filesystem::path(a->where.file_name()).parent_path();
       const std::filesystem::path file = base / a->text("FILE");
       ff.aero.c81_file = file.string();
       try {
-        (void)aero::AirfoilTable::read_c81(ff.aero.c81_file);
+        const aero::AirfoilTable table = aero::AirfoilTable::read_c81(ff.aero.c81_file);
+        // MTIP = 0 reads every section at Mach 0: a warning only where the table has a
+        // Mach dependence to lose (more than one Mach number).
+        if (ff.aero.tip_mach == 0.0 && table.mach_count() > 1)
+          diag.warning((*a)["MTIP"].where,
+                       a->describe("MTIP") + " is 0: the table (" + std::to_string(table.mach_count()) +
+                           " Mach numbers) is read at Mach 0 everywhere",
+                       (*a)["MTIP"].width);
       } catch (const aero::AirfoilTableError& e) {
         diag.error((*a)["FILE"].where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(),
                    (*a)["FILE"].width);
       }
-      if (ff.aero.tip_mach == 0.0)
-        diag.warning((*a)["MTIP"].where, a->describe("MTIP") + " is 0: the table is read at Mach 0 everywhere",
-                     (*a)["MTIP"].width);
     }
   }
   if (const Card* s = deck.first("SWEEP")) {
@@ -105,6 +128,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     sw.parameter = p == "MU"    ? model::SweepParameter::AdvanceRatio
                    : p == "CT"  ? model::SweepParameter::Weight
                    : p == "PLY" ? model::SweepParameter::PlyAngle
+                   : p == "RHO" ? model::SweepParameter::Density
                                 : model::SweepParameter::Path;
     if (sw.parameter == model::SweepParameter::Path) {
       sw.labels = {"EXPLICIT", "SEMIIMP", "IMPLICIT"};
@@ -131,6 +155,15 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
         }
         if (sw.parameter == model::SweepParameter::AdvanceRatio && ok && a < 0)
           diag.error((*s)["START"].where, s->describe("START") + " must be >= 0 for MU", (*s)["START"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && a < 0)
+          diag.error((*s)["START"].where, s->describe("START") + " must be >= 0 for RHO", (*s)["START"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && t.kind != model::TrimKind::Prescribed)
+          diag.error((*s)["PARAM"].where, s->describe("PARAM") + " = RHO needs TRIM KIND = PRESCR (no thrust to trim "
+                     "at zero density)", (*s)["PARAM"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && a == 0.0 &&
+            (t.inflow == model::InflowModel::Uniform || t.inflow == model::InflowModel::Drees))
+          diag.error((*s)["START"].where, s->describe("START") + " = 0 for RHO needs INFLOW NONE or GIVEN (no thrust: "
+                     "the momentum inflow is singular)", (*s)["START"].width);
         if (sw.parameter == model::SweepParameter::Weight && ok && !(a > 0))
           diag.error((*s)["START"].where, s->describe("START") + " must be > 0 for CT", (*s)["START"].width);
         if (sw.parameter == model::SweepParameter::PlyAngle &&

@@ -20,21 +20,23 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
        "the c.g. (XCG aft of the shaft, HCG below the hub), and the inflow. KIND WINDTUN: the shaft at ALPHAS, "
        "unknowns theta0, theta1c, theta1s and the inflow; equations: C_T = FLIGHT CT, and TARGET FLAP (zero first-"
        "harmonic tip flapping) or MOMENT (zero hub roll and pitch moments). KIND PRESCR: the controls of the CONTROL "
-       "card, only the inflow is solved (INFLOW NONE: no induced inflow at all). INFLOW: UNIFORM (Glauert momentum "
-       "theory) or DREES (linear inflow). The trim and the harmonic-balance response are solved together by Ceres to "
+       "card, only the inflow is solved (INFLOW NONE: no induced inflow at all; INFLOW GIVEN: the uniform induced "
+       "inflow LAMBDA, in hover and forward flight, nothing is solved). INFLOW: UNIFORM (Glauert momentum "
+       "theory), DREES (linear inflow), GIVEN or NONE (KIND PRESCR only; doc/theory/inflow.md). The trim and the harmonic-balance response are solved together by Ceres to "
        "TOL, then the periodic response method of the PERIOD card refines the response and the trim is corrected "
        "with it (coupled trim).",
        CardKind::Data, false, 0,
        {choice("KIND", {"PROPUL", "WINDTUN", "PRESCR"}, "Trim kind.").def("PROPUL"),
         choice("TARGET", {"FLAP", "MOMENT"}, "Wind-tunnel trim target.").def("FLAP"),
-        choice("INFLOW", {"UNIFORM", "DREES", "NONE"}, "Induced inflow model.").def("UNIFORM"),
+        choice("INFLOW", {"UNIFORM", "DREES", "NONE", "GIVEN"}, "Induced inflow model.").def("UNIFORM"),
         real("FLATPL", D::None, "Fuselage equivalent flat-plate area / disk area (PROPUL).").def("0.0").ge(0).le(0.2),
         real("XCG", D::Length, "Centre of gravity aft of the shaft (PROPUL).").def("0.0"),
         real("HCG", D::Length, "Centre of gravity below the hub (PROPUL).").def("0.0"),
         real("ALPHAS", D::Angle, "Shaft tilt forward (WINDTUN, PRESCR; PROPUL: starting value).").def("0.0").ge(-30).le(30),
         real("PHIS", D::Angle, "Lateral shaft tilt (PRESCR, WINDTUN; PROPUL: starting value).").def("0.0").ge(-30).le(30),
         real("TOL", D::None, "Tolerance of the trim and harmonic-balance residuals.").def("1.0e-8").gt(0).le(1e-3),
-        integer("MAXIT", "Most Ceres iterations.").def("60").ge(1).le(500)}});
+        integer("MAXIT", "Most Ceres iterations.").def("60").ge(1).le(500),
+        real("LAMBDA", D::None, "Uniform induced inflow lambda_i / (Omega R), positive down (INFLOW GIVEN).").ge(-0.5).le(0.5)}});
 
   r.push_back({"CONTROL", "Blade pitch controls: prescribed, or the trim's starting values.",
                "Pitch theta = THETA0 + THETA1C cos psi + THETA1S sin psi at the pitch bearing (psi = 0 over the tail, "
@@ -72,20 +74,29 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "relative to the deck; blank: the linear airfoil of the AERO card); a name longer than 8 characters "
                "is written in free-field or large-field form. MTIP: tip Mach number Omega R / a (tables). TIPLOSS: "
                "the lift is zero outboard of TIPLOSS R. NONCIRC NO leaves out the apparent-mass (non-circulatory) "
-               "loads.",
+               "loads. The strip-theory variant (doc/theory/aerodynamic-operator.md): AOAPT C34 takes the angle of "
+               "attack at the three-quarter chord (the pitch-rate terms of thin-airfoil theory), C14 at the quarter "
+               "chord (no pitch-rate term); REVFLOW YES models reversed flow (the lift of the edge the flow meets "
+               "first), NO continues the normal-flow lift over the reversed region (the classical U_T > 0 form); "
+               "RADDRAG YES adds the spanwise component of the profile drag.",
                CardKind::Data, false, 0,
                {text("FILE", "C81 table file."),
                 real("MTIP", D::None, "Tip Mach number.").def("0.0").ge(0).le(1.2),
                 real("TIPLOSS", D::None, "Tip-loss factor B.").def("1.0").gt(0.5).le(1),
-                choice("NONCIRC", {"YES", "NO"}, "Non-circulatory loads.").def("YES")}});
+                choice("NONCIRC", {"YES", "NO"}, "Non-circulatory loads.").def("YES"),
+                choice("AOAPT", {"C34", "C14"}, "Chord point of the angle of attack.").def("C34"),
+                choice("REVFLOW", {"YES", "NO"}, "Reversed flow modelled.").def("YES"),
+                choice("RADDRAG", {"YES", "NO"}, "Radial (spanwise) profile drag.").def("NO")}});
 
   r.push_back({"SWEEP", "A sweep of one parameter of the forward-flight analysis.",
                "Runs the analysis at every value from START to END in steps of STEP (PARAM MU: advance ratio; CT: "
-               "the weight or thrust coefficient; PLY: the SECTION card's ply angle, degrees) or on the three "
+               "the weight or thrust coefficient; PLY: the SECTION card's ply angle, degrees; RHO: the air density as a "
+               "fraction of the deck's, i.e. the Lock number, from 0 for the continuation of the exponents from the "
+               "vacuum modes, TRIM KIND PRESCR) or on the three "
                "structural paths (PATH; START, END, STEP blank). Each point starts from the last converged one; a "
                "point that fails is marked and the others still run.",
                CardKind::Data, false, 0,
-               {choice("PARAM", {"MU", "CT", "PLY", "PATH"}, "Swept parameter.").req(),
+               {choice("PARAM", {"MU", "CT", "PLY", "PATH", "RHO"}, "Swept parameter.").req(),
                 real("START", D::None, "First value.").ge(-90).le(90),
                 real("END", D::None, "Last value.").ge(-90).le(90),
                 real("STEP", D::None, "Step.").gt(0).le(90)}});

@@ -182,6 +182,9 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
     ac.modes.n_torsion = static_cast<int>(m->integer("NTORS"));
     ac.modes.pitch = m->real("PITCH");
     ac.modes.n_print = static_cast<int>(m->integer("NPRINT"));
+    ac.modes.check = m->text("CHECK") == "YES";
+    ac.modes.check_add = static_cast<int>(m->integer("CHKADD"));
+    ac.modes.check_tolerance = m->real("CHKTOL");
   }
   if (const Card* f = deck.first("FANPLOT")) {
     ac.fan.requested = true;
@@ -220,6 +223,11 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   build_plot_requests(deck, ac, diag);
   build_structural_options(deck, nd, ac, diag);
   build_forward_flight(deck, nd, ac, diag);
+  if (const Card* m = deck.first("MODES"); m && ac.modes.check && !ac.forward.stability.requested)
+    diag.warning((*m)["CHECK"].where,
+                 m->describe("CHECK") + " = YES checks the Floquet exponents; without a FLOQUET card there is "
+                 "nothing to check",
+                 (*m)["CHECK"].width);
   (void)fmt;
   if (diag.error_count() > errors_before) return std::nullopt;
   return ac;

@@ -127,6 +127,16 @@ BladeMatrices assemble_blade(const model::RotorModel& rotor, int n_elements, dou
       }
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) M(d[8 + i], d[8 + j]) += cm.ix * Q.n[i] * Q.n[j];
+    // Its rotary inertia in bending, split equally between the two section axes as
+    // in the inertia operator (doc/theory/inertia-operator.md): 1/4 I_x (v'dot^2 + w'dot^2)
+    // kinetic and -1/4 I_x w'^2 centrifugal.
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double hh = 0.5 * cm.ix * H.dh[i] * H.dh[j];
+        M(d[i], d[j]) += hh;
+        M(d[4 + i], d[4 + j]) += hh;
+        Kr(d[4 + i], d[4 + j]) -= hh;
+      }
   }
 
   // Root conditions at node 0.

@@ -54,11 +54,20 @@ ElementMatrices beam_element_matrices(const model::RotorModel& rotor, const Tens
     sym(E.inertial, wq * m * sp.eg * sn, v, p);
     outer(E.inertial, wq * m * (sp.km2 * sp.km2 - sp.km1 * sp.km1) * std::cos(2 * th), p);
     sym(E.inertial, wq * m * sp.eg * x, p, Vec(c * wx - sn * vx));
+    // Rotary inertia of the section in bending: the centrifugal part
+    // -1/2 m (k_m2^2 sin^2 + k_m1^2 cos^2) w'^2 (a flap rotation tilts the section's
+    // principal axes out of the plane of rotation; a lag rotation does not).
+    const double k1 = sp.km1 * sp.km1, k2 = sp.km2 * sp.km2;
+    outer(E.inertial, -wq * m * (k2 * sn * sn + k1 * c * c), wx);
 
     outer(E.mass, wq * m, v);
     outer(E.mass, wq * m, w);
     sym(E.mass, wq * m * sp.eg, p, Vec(c * w - sn * v));
     outer(E.mass, wq * m * sp.km_squared(), p);
+    // and its kinetic part 1/2 m [k_m2^2 (a')^2 + k_m1^2 (b')^2], a = v' cos + w' sin the
+    // rotation about the section's normal, b = -v' sin + w' cos about its chord.
+    outer(E.mass, wq * m * k2, Vec(c * vx + sn * wx));
+    outer(E.mass, wq * m * k1, Vec(c * wx - sn * vx));
   });
   return E;
 }

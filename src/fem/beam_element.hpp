@@ -2,10 +2,12 @@
 // Element matrices of the rotating blade linearised about the undeformed
 // state at geometric pitch theta_G(x) = pitch + twist(x)
 // (doc/theory/rotating-beam-element.md):
-//   mass        T  = 1/2 int [ m (vdot^2 + wdot^2) + 2 m e_g phidot (wdot cos - vdot sin) + m k_m^2 phidot^2 ]
+//   mass        T  = 1/2 int [ m (vdot^2 + wdot^2) + 2 m e_g phidot (wdot cos - vdot sin) + m k_m^2 phidot^2
+//                             + m k_m2^2 adot^2 + m k_m1^2 bdot^2 ],  a = v' cos + w' sin, b = w' cos - v' sin
 //   elastic     U  = 1/2 int [ K_vv v''^2 + 2 K_vw v'' w'' + K_ww w''^2 + GJ phi'^2 ]
 //   rotational  Ur = 1/2 int [ T (v'^2 + w'^2) - m v^2 + 2 m e_g sin v phi
-//                             + m (k_m2^2 - k_m1^2) cos 2theta phi^2 + 2 m e_g x phi (w' cos - v' sin) ]
+//                             + m (k_m2^2 - k_m1^2) cos 2theta phi^2 + 2 m e_g x phi (w' cos - v' sin)
+//                             - m (k_m2^2 sin^2 + k_m1^2 cos^2) w'^2 ]
 // The rotational part is per Omega^2 (nondimensional Omega = 1), so that a
 // rotor speed ratio r scales it by r^2.
 #include <Eigen/Dense>

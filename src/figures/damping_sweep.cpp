@@ -49,13 +49,14 @@ plot::Figure damping_sweep(const std::vector<ResultsCase>& cases, const FigureOp
     if (std::find(modes.begin(), modes.end(), mode) == modes.end() && !modes.empty())
       throw FigureError(cases[i].what + ": sweep: no exponent of mode " + mode +
                         " (the sweep's modes: " + joined(modes) + ")");
-    std::vector<plot::Series> segments(1);
+    std::vector<plot::Series> segments(1), lower(1);
+    bool real_pair = false;
     for (size_t k = 0; k < s.points.size(); ++k) {
       const SweepPoint& p = s.points[k];
       if (!p.converged()) {
         notes.push_back((several ? labels[i] + ", " : std::string()) + sweep_value_text(s, p.value) + " (" +
                         escape_markup(p.status) + ")");
-        if (!segments.back().x.empty()) segments.emplace_back();
+        if (!segments.back().x.empty()) segments.emplace_back(), lower.emplace_back();
         continue;
       }
       const Exponent* e = find_exponent(p, mode);
@@ -64,6 +65,11 @@ plot::Figure damping_sweep(const std::vector<ResultsCase>& cases, const FigureOp
                           " (a converged point has every mode of the sweep)");
       segments.back().x.push_back(p.value);
       segments.back().y.push_back(e->real);
+      // Both members of the pair: they part where the frequency locks at k/2 per rev
+      // (real multipliers) and the upper one decides the stability.
+      lower.back().x.push_back(p.value);
+      lower.back().y.push_back(e->lower());
+      real_pair = real_pair || e->lower_real.has_value();
     }
     bool first = true;
     for (auto& seg : segments) {
@@ -76,6 +82,19 @@ plot::Figure damping_sweep(const std::vector<ResultsCase>& cases, const FigureOp
       seg.marker_size = 8;
       seg.line_width = 1.6;
       drawn += seg.x.size();
+      ax.series.push_back(std::move(seg));
+    }
+    bool first_lower = true;
+    for (auto& seg : lower) {
+      if (!real_pair || seg.x.empty()) continue;
+      if (first_lower)
+        seg.label = (several || !cases[i].label.empty() ? labels[i] + ", " : std::string()) +
+                    "lower member of the real pair";
+      first_lower = false;
+      seg.color = plot::style::cycle_color(i);
+      seg.line = plot::LineStyle::Dashed;
+      seg.marker = plot::Marker::None;
+      seg.line_width = 1.2;
       ax.series.push_back(std::move(seg));
     }
   }

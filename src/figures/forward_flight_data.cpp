@@ -131,6 +131,7 @@ Sweep read_sweep(const json& results, const std::string& what, bool single_point
         e.mode = string_member(ex[k], "mode", ewhat);
         e.real = finite_number(ex[k], "real", ewhat + " (" + e.mode + ")");
         e.imag = finite_number(ex[k], "imag", ewhat + " (" + e.mode + ")");
+        if (ex[k].contains("lower")) e.lower_real = finite_number(ex[k]["lower"], "real", ewhat + ".lower (" + e.mode + ")");
         p.exponents.push_back(std::move(e));
       }
     }

@@ -7,6 +7,7 @@
 // Every reader throws FigureError naming the file (`what`) and the member that is
 // missing or malformed.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ TipResponse read_tip_response(const nlohmann::json& results, const std::string& 
 struct Exponent {
   std::string mode;  // "LAG1"
   double real = 0, imag = 0;
+  // Of a real pair (locked frequency), Re of the lower member ("lower.real"); of a
+  // complex pair both members have `real`.
+  std::optional<double> lower_real;
+  double lower() const { return lower_real ? *lower_real : real; }
 };
 
 struct SweepPoint {

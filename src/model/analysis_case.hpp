@@ -32,6 +32,11 @@ struct ModeSelection {
   int n_lag = 2, n_flap = 3, n_torsion = 1;
   double pitch = 0.0;  // collective pitch of the modal analysis, rad
   int n_print = 10;
+  // Convergence of the Floquet exponents with the basis (doc/theory/modal-basis-convergence.md):
+  // the stability points re-solved with check_add and 2 check_add more modes of each kind.
+  bool check = false;
+  int check_add = 1;
+  double check_tolerance = 0.02;  // relative change of Re eta (absolute below 1e-4 per rev)
 };
 
 struct FanPlotRequest {

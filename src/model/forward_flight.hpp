@@ -10,7 +10,7 @@ namespace imra::model {
 
 enum class TrimKind { Prescribed, WindTunnel, Propulsive };
 enum class WindTunnelTarget { Flapping, HubMoments };
-enum class InflowModel { Uniform, Drees, None };
+enum class InflowModel { Uniform, Drees, None, Given };
 
 struct TrimSpec {
   TrimKind kind = TrimKind::Propulsive;
@@ -22,6 +22,7 @@ struct TrimSpec {
   double shaft_angle = 0.0;           // alpha_s, rad, forward tilt (wind tunnel, prescribed; propulsive: start)
   double lateral_angle = 0.0;         // phi_s, rad
   double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  // rad: prescribed, or the starting guess
+  double given_inflow = 0.0;          // lambda_i of INFLOW GIVEN (uniform, positive down)
   double tolerance = 1e-8;
   int max_iterations = 60;
 };
@@ -48,9 +49,12 @@ struct AeroSpec {
   double tip_loss = 1.0;      // B
   double tip_mach = 0.0;      // Omega R / a (tables)
   bool noncirculatory = true;
+  bool quarter_chord = false;  // angle of attack at the quarter chord (no pitch-rate term); default 3/4 chord
+  bool reverse_flow = true;    // false: the normal-flow lift continued over the reversed region
+  bool radial_drag = false;    // the spanwise component of the profile drag
 };
 
-enum class SweepParameter { AdvanceRatio, Weight, PlyAngle, Path };
+enum class SweepParameter { AdvanceRatio, Weight, PlyAngle, Path, Density };
 struct SweepSpec {
   SweepParameter parameter = SweepParameter::AdvanceRatio;
   std::vector<double> values;          // numeric sweeps

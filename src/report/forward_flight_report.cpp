@@ -45,26 +45,81 @@ Eigen::MatrixXd tip_harmonics(const solve::FlightPoint& p, int H) {
 }
 
 void exponents_table(std::ostringstream& o, const solve::StabilityResult& s) {
-  o << "  mode      Re eta (1/rev)   frequency (1/rev)   Im eta (mod 1)   damping ratio   participation\n";
+  o << "  mode      Re eta (1/rev)   frequency (1/rev)   Im eta (mod 1)   damping ratio   participation   member"
+       "             identified as\n";
+  bool real_pairs = false;
   for (const auto& m : s.modes) {
     if (!m.found) {
       o << "  " << m.mode << "   (no exponent identified with this mode)\n";
       continue;
     }
-    char b[200];
-    std::snprintf(b, sizeof b, "  %-7s %15.6f %19.6f %16.6f %15.5f %15.3f\n", m.mode.c_str(), m.real, m.frequency,
-                  m.imag, m.damping_ratio, m.participation);
+    char b[320];
+    std::snprintf(b, sizeof b, "  %-7s %15.6f %19.6f %16.6f %15.5f %15.3f   %-18s %s%s\n", m.mode.c_str(), m.real,
+                  m.frequency, m.imag, m.damping_ratio, m.participation, m.member(), m.label.c_str(),
+                  m.continued && m.label == m.mode ? " (continued)" : "");
+    o << b;
+    if (m.real_pair && m.lower_index >= 0) {
+      real_pairs = true;
+      std::snprintf(b, sizeof b, "  %-7s %15.6f %19.6f %16.6f %15s %15s   %-18s\n", "", m.lower_real, m.frequency,
+                    m.imag, "", "", "real pair, lower");
+      o << b;
+    }
+  }
+  o << "  (member: a complex pair's row is its upper member, frequency >= 0, the conjugate has -frequency;"
+    << (real_pairs ? "\n   a real pair (frequency locked at k/2 per rev) shows its upper member and, below, the lower;" : "")
+    << "\n   identified as: the row's mode where its share of the eigenvector is >= 50 %, or continued from the"
+       "\n   previous sweep point; otherwise mixed, with the two largest shares)\n";
+  // Every exponent.
+  o << "  all " << s.all.size() << " exponents:\n     #   Re eta (1/rev)   frequency (1/rev)    |Lambda|   damping ratio   "
+       "largest shares\n";
+  for (size_t k = 0; k < s.all.size(); ++k) {
+    const auto& e = s.all[k];
+    const solve::ExponentLabel l = solve::label_exponent(e.participation, s.labels);
+    const double mag = std::hypot(e.damping, e.frequency);
+    char b[320];
+    std::snprintf(b, sizeof b, "  %4zu %16.6f %19.6f %11.6f %15.5f   %s %.0f%%, %s %.0f%%%s\n", k, e.damping, e.frequency,
+                  std::abs(e.exponent.multiplier), mag > 0 ? -e.damping / mag : 0.0, l.first.c_str(),
+                  100 * l.first_share, l.second.c_str(), 100 * l.second_share,
+                  solve::is_real_multiplier(e.exponent) ? "  (real multiplier)" : "");
     o << b;
   }
+}
+
+nlohmann::json all_exponents_json(const solve::StabilityResult& s) {
+  nlohmann::json a = nlohmann::json::array();
+  for (size_t k = 0; k < s.all.size(); ++k) {
+    const auto& e = s.all[k];
+    nlohmann::json part = nlohmann::json::object();
+    for (size_t m = 0; m < s.labels.size() && m < e.participation.size(); ++m) part[s.labels[m]] = e.participation[m];
+    const double mag = std::hypot(e.damping, e.frequency);
+    std::string row;
+    for (const auto& r : s.modes)
+      if (r.index == static_cast<int>(k) || r.lower_index == static_cast<int>(k)) row = r.mode;
+    a.push_back({{"index", k},
+                 {"real", e.damping},
+                 {"imag", e.exponent.exponent.imag()},
+                 {"frequency_per_rev", e.frequency},
+                 {"damping_ratio", mag > 0 ? -e.damping / mag : 0.0},
+                 {"multiplier", {{"real", e.exponent.multiplier.real()}, {"imag", e.exponent.multiplier.imag()},
+                                 {"abs", std::abs(e.exponent.multiplier)}}},
+                 {"real_multiplier", solve::is_real_multiplier(e.exponent)},
+                 {"participation", part},
+                 {"identified_as", solve::label_exponent(e.participation, s.labels).text},
+                 {"row", row}});
+  }
+  return a;
 }
 
 nlohmann::json exponents_json(const solve::StabilityResult& s) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& m : s.modes) {
     if (!m.found) continue;
-    a.push_back({{"mode", m.mode}, {"label", m.mode}, {"real", m.real}, {"imag", m.imag},
-                 {"frequency_per_rev", m.frequency}, {"damping_ratio", m.damping_ratio},
-                 {"participation", m.participation}});
+    nlohmann::json e = {{"mode", m.mode}, {"label", m.mode}, {"real", m.real}, {"imag", m.imag},
+                        {"frequency_per_rev", m.frequency}, {"damping_ratio", m.damping_ratio},
+                        {"participation", m.participation}, {"member", m.member()},
+                        {"identified_as", m.label}, {"continued", m.continued}, {"index", m.index}};
+    if (m.real_pair && m.lower_index >= 0) e["lower"] = {{"real", m.lower_real}, {"index", m.lower_index}};
+    a.push_back(e);
   }
   return a;
 }
@@ -79,6 +134,7 @@ std::string sweep_label(const std::string& p) {
   if (p == "MU") return "advance ratio";
   if (p == "CT") return "thrust coefficient";
   if (p == "PLY") return "ply angle, deg";
+  if (p == "RHO") return "air density / deck's";
   return "structural path";
 }
 
@@ -89,10 +145,17 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
   const model::ForwardFlightCase& ff = ac.forward;
   const double sigma = ac.rotor.solidity();
   heading(o, std::to_string(n++) + ". FORWARD FLIGHT: TRIM (" + model::trim_kind_name(ff.trim.kind) + ", " +
-                 (ff.trim.inflow == model::InflowModel::Drees   ? "Drees linear inflow"
-                  : ff.trim.inflow == model::InflowModel::None ? "no induced inflow"
-                                                               : "uniform Glauert inflow") +
+                 (ff.trim.inflow == model::InflowModel::Drees    ? "Drees linear inflow"
+                  : ff.trim.inflow == model::InflowModel::None  ? "no induced inflow"
+                  : ff.trim.inflow == model::InflowModel::Given ? "given uniform inflow lambda_i = " +
+                                                                      f("%.6f", ff.trim.given_inflow)
+                                                                : std::string("uniform Glauert inflow")) +
                  ")");
+  o << "  strip theory: angle of attack at the " << (ff.aero.quarter_chord ? "quarter chord (no pitch-rate term)"
+                                                                            : "three-quarter chord (pitch-rate terms)")
+    << ", reversed flow " << (ff.aero.reverse_flow ? "modelled" : "neglected (normal-flow lift continued)")
+    << ", radial drag " << (ff.aero.radial_drag ? "on" : "off") << ", apparent mass "
+    << (ff.aero.noncirculatory ? "on" : "off") << ", tip loss B = " << f("%.3f", ff.aero.tip_loss) << "\n";
   o << "  advance ratio mu = V/(Omega R) " << f("%.4f", ff.advance_ratio);
   if (ff.trim.kind == model::TrimKind::Propulsive)
     o << ", C_W " << f("%.5f", ff.trim.weight_coefficient) << ", C_W/sigma "
@@ -131,6 +194,13 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
           std::snprintf(b, sizeof b, "  %-12s %14.8f\n", nm.c_str(), p.trim_variables[static_cast<Eigen::Index>(i)]);
         o << b;
       }
+    }
+    if (p.ok()) {
+      const aero::FreeStream& fs = p.flight.stream;
+      o << "  flight state: shaft angle alpha_s " << f("%.4f deg", p.shaft_angles[0] * kDeg) << " (lateral "
+        << f("%.4f deg", p.shaft_angles[1] * kDeg) << "), mu_x " << f("%.6f", fs.mu_x) << ", mu_z "
+        << f("%.6f", fs.lambda_free) << " (through the disk, down), lambda induced " << f("%.6f", fs.lambda_induced)
+        << ", total " << f("%.6f", fs.lambda_free + fs.lambda_induced) << "\n";
     }
     if (!p.ok()) o << "  " << p.failure << "\n";
   }
@@ -192,6 +262,16 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       if (p.stability)
         for (const auto& m : p.stability->modes) o << (m.found ? f("%11.6f ", m.real) : std::string("         -- "));
       o << "\n";
+      if (p.stability) {
+        bool any = false;
+        for (const auto& m : p.stability->modes) any = any || (m.real_pair && m.lower_index >= 0);
+        if (any) {
+          o << "  " << std::string(10, ' ') << "  " << std::string(18, ' ');
+          for (const auto& m : p.stability->modes)
+            o << (m.real_pair && m.lower_index >= 0 ? f("%11.6f ", m.lower_real) : std::string("            "));
+          o << "  (lower members of real pairs)\n";
+        }
+      }
     }
   }
   return n;
@@ -246,8 +326,20 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                             {"CH", q.loads.force[0]},  {"CY", q.loads.force[1]},
                             {"CMX", q.loads.moment[0]}, {"CMY", q.loads.moment[1]},
                             {"CQ", -q.loads.moment[2]}};
+    const aero::FreeStream& fs = q.flight.stream;
+    nlohmann::json state = {{"shaft_angle_deg", q.shaft_angles[0] * kDeg},
+                            {"lateral_shaft_angle_deg", q.shaft_angles[1] * kDeg},
+                            {"mu_x", fs.mu_x},
+                            {"mu_y", fs.mu_y},
+                            {"mu_z", fs.lambda_free},
+                            {"lambda_induced", fs.lambda_induced},
+                            {"lambda_total", fs.lambda_free + fs.lambda_induced},
+                            {"theta0_deg", q.flight.controls.theta0 * kDeg},
+                            {"theta1c_deg", q.flight.controls.theta1c * kDeg},
+                            {"theta1s_deg", q.flight.controls.theta1s * kDeg}};
     return nlohmann::json{{"kind", model::trim_kind_name(ff.trim.kind)},
                           {"advance_ratio", q.advance_ratio},
+                          {"flight_state", state},
                           {"converged", q.ok()},
                           {"variables", vars},
                           {"residuals_harmonic_balance", res},
@@ -292,7 +384,10 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                         {"relative_difference", ck.reference > 0 ? ck.max_difference / ck.reference : 0.0}});
     resp["cross_check"] = checks;
     j["response"] = resp;
-    if (p->stability) j["stability"] = {{"converged", true}, {"exponents", exponents_json(*p->stability)}};
+    if (p->stability)
+      j["stability"] = {{"converged", true},
+                        {"exponents", exponents_json(*p->stability)},
+                        {"all", all_exponents_json(*p->stability)}};
   }
   if (r.sweep) {
     nlohmann::json pts = nlohmann::json::array();
@@ -301,6 +396,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
       if (!q.ok()) e["failure"] = q.failure;
       if (q.ok()) e["trim"] = trim_json(q);
       e["exponents"] = q.stability ? exponents_json(*q.stability) : nlohmann::json::array();
+      if (q.stability) e["all"] = all_exponents_json(*q.stability);
       pts.push_back(e);
     }
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"label", sweep_label(r.sweep_parameter)}, {"points", pts}};

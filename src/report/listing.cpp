@@ -7,6 +7,7 @@
 
 #include "imra_config.hpp"
 #include "model/nondimensional_groups.hpp"
+#include "report/basis_convergence_report.hpp"
 #include "report/forward_flight_report.hpp"
 #include "report/results_json.hpp"
 
@@ -176,6 +177,7 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
 
   int next = 10;
   if (r.forward) next = forward_flight_listing(o, r.analysis, *r.forward, next);
+  if (r.basis_check) next = basis_convergence_listing(o, *r.basis_check, next);
   heading(o, std::to_string(next) + ". DIAGNOSTICS");
   if (diag.all().empty()) o << "  none\n";
   for (const auto& d : diag.all()) o << "  " << deck::format_diagnostic(d);

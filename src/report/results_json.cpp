@@ -1,6 +1,6 @@
 #include "report/results_json.hpp"
 
-#include "report/forward_flight_report.hpp"
+#include "report/basis_convergence_report.hpp"
 
 #include "report/forward_flight_report.hpp"
 
@@ -137,6 +137,7 @@ json results_json(const CaseResults& r) {
     j["statics"] = st;
   }
   if (r.forward) forward_flight_json(j, r.analysis, *r.forward);
+  if (r.basis_check) j["basis_check"] = basis_convergence_json(*r.basis_check);
   j["status"] = r.forward && !r.forward->all_converged() ? "some sweep points failed" : "ok";
   return j;
 }

@@ -94,6 +94,8 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       const solve::FlightPoint& p = r.forward->points.front();
       throw SolverFailure("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
     }
+    if (ac.modes.check && ac.forward.stability.requested)
+      r.basis_check = solve::check_basis_convergence(ac, ac.rotor, r.modes, *r.forward);
   }
   r.analysis = std::move(ac);
   return r;
@@ -131,6 +133,8 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
         write_file_atomically((std::filesystem::path(out_dir) / name).string(), text);
     out << run_summary(r);
     out << "  wrote " << base << ".out and " << base << ".json\n";
+    if (r.basis_check)
+      for (const auto& w : r.basis_check->warnings) err << "imra: " << deck_path << ": warning: " << w << "\n";
   } catch (const std::exception& e) {
     err << "imra: " << e.what() << "\n";
     return kExitOutputError;

@@ -12,6 +12,7 @@
 #include "fem/fan_plot.hpp"
 #include "fem/rotating_modes.hpp"
 #include "model/analysis_case.hpp"
+#include "solve/basis_convergence.hpp"
 #include "solve/forward_flight.hpp"
 #include "solve/frequency_tuning.hpp"
 #include "solve/static_solution.hpp"
@@ -43,6 +44,7 @@ struct CaseResults {
   };
   std::vector<StaticCase> statics;
   std::optional<solve::ForwardFlightResults> forward;  // TRIM card
+  std::optional<solve::BasisConvergence> basis_check;  // MODES CHECK YES (with FLOQUET)
 };
 
 class SolverFailure : public std::runtime_error {

@@ -50,6 +50,9 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
   airfoil_.table = aero.table;
   airfoil_.tip_mach = aero.tip_mach;
   airfoil_.noncirculatory = aero.noncirculatory;
+  airfoil_.quarter_chord = aero.quarter_chord;
+  airfoil_.reverse_flow = aero.reverse_flow;
+  airfoil_.radial_drag = aero.radial_drag;
   fd_ = structure.jacobian == model::JacobianChoice::FiniteDifference;
   fd_step_ = structure.fd_step;
 

@@ -66,6 +66,9 @@ struct AeroOptions {
   double tip_loss = 1.0;                       // B: no lift outboard of B R
   double tip_mach = 0.0;                       // Omega R / a (tables)
   bool noncirculatory = true;
+  bool quarter_chord = false;                  // angle of attack at c/4 (no pitch-rate term); default 3c/4
+  bool reverse_flow = true;                    // false: normal-flow lift over the reversed region
+  bool radial_drag = false;                    // spanwise component of the profile drag
   bool aerodynamics = true;                    // false: in vacuum (checks)
 };
 

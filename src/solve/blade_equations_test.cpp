@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "fem/assembly.hpp"
 #include "fem/displacement_field.hpp"
 #include "fem/gauss_quadrature.hpp"
 #include "model/uniform_rotor.hpp"
@@ -50,15 +51,14 @@ model::RotorModel coupled_blade(double km1 = 0.0, double km2 = 0.0, double eg = 
   return r;
 }
 
-// The rotary inertia of the sections in bending, which the foundation's
-// elements leave out (doc/theory/inertia-operator.md, "Linearized check"):
-//   kinetic      T_r = 1/2 int m [km2^2 (a')^2 + km1^2 (b')^2],
-//   centrifugal  U_r = -1/2 int m (km2^2 sin^2 theta_G + km1^2 cos^2 theta_G) w'^2,
-//   a = v' cos theta_G + w' sin theta_G,  b = -v' sin theta_G + w' cos theta_G
-// (U_r from |t2|^2 = |t3|^2 = 1: the in-plane moment of inertia changes only with
-// the flap slope). In modal form: mass R = int m [km2^2 A A^T + km1^2 B B^T],
-// stiffness -Rk = -int m (km2^2 sin^2 + km1^2 cos^2) W' W'^T.
-std::pair<Eigen::MatrixXd, Eigen::MatrixXd> bending_rotary_inertia(const BladeSetup& s, double pitch) {
+// The section inertia that depends on the mass radii, integrated independently of
+// the element routines (doc/theory/rotating-beam-element.md, "Kinetic energy" and
+// "Centrifugal potential"; doc/theory/inertia-operator.md, "Linearized check"):
+//   kinetic      1/2 int m [km2^2 (a')^2 + km1^2 (b')^2 + km^2 phi'^2],
+//   centrifugal  1/2 int m [(km2^2 - km1^2) cos 2 theta_G phi^2 - (km2^2 sin^2 theta_G + km1^2 cos^2 theta_G) w'^2],
+//   a = v' cos theta_G + w' sin theta_G,  b = -v' sin theta_G + w' cos theta_G,
+// in the modal coordinates of the basis: mass R, stiffness per Omega^2 Rk.
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> radius_of_gyration_terms(const BladeSetup& s, double pitch) {
   const int n = static_cast<int>(s.basis.size());
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n, n), Rk = R;
   const auto& q = fem::gauss_legendre(6);
@@ -67,29 +67,59 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> bending_rotary_inertia(const BladeSe
     for (size_t g = 0; g < q.points.size(); ++g) {
       const double x = mesh.nodes()[e] + mesh.length(e) * q.points[g], w = mesh.length(e) * q.weights[g];
       const model::SectionProperties p = s.rotor.blade.at(x);
-      const double th = pitch + p.twist;
-      Eigen::VectorXd A(n), B(n), Wx(n);
+      const double th = pitch + p.twist, c = std::cos(th), sn = std::sin(th);
+      Eigen::VectorXd A(n), B(n), Wx(n), Ph(n);
       for (int k = 0; k < n; ++k) {
-        Wx[k] = fem::displacement_field(mesh, s.modes.modes[static_cast<size_t>(s.basis[k])].shape, x)[fem::kFieldWx];
         const auto f = fem::displacement_field(mesh, s.modes.modes[static_cast<size_t>(s.basis[k])].shape, x);
-        A[k] = f[fem::kFieldVx] * std::cos(th) + f[fem::kFieldWx] * std::sin(th);
-        B[k] = -f[fem::kFieldVx] * std::sin(th) + f[fem::kFieldWx] * std::cos(th);
+        A[k] = f[fem::kFieldVx] * c + f[fem::kFieldWx] * sn;
+        B[k] = -f[fem::kFieldVx] * sn + f[fem::kFieldWx] * c;
+        Wx[k] = f[fem::kFieldWx];
+        Ph[k] = f[fem::kFieldPhi];
       }
-      R += w * p.mass * (p.km2 * p.km2 * A * A.transpose() + p.km1 * p.km1 * B * B.transpose());
-      const double c = std::cos(th), sn = std::sin(th);
-      Rk += w * p.mass * (p.km2 * p.km2 * sn * sn + p.km1 * p.km1 * c * c) * Wx * Wx.transpose();
+      const double k1 = p.km1 * p.km1, k2 = p.km2 * p.km2;
+      R += w * p.mass * (k2 * A * A.transpose() + k1 * B * B.transpose() + (k1 + k2) * Ph * Ph.transpose());
+      Rk += w * p.mass * ((k2 - k1) * std::cos(2 * th) * Ph * Ph.transpose() - (k2 * sn * sn + k1 * c * c) * Wx * Wx.transpose());
     }
   return {R, Rk};
+}
+
+// The basis on the free dofs.
+Eigen::MatrixXd free_basis(const BladeSetup& s) {
+  const fem::BladeMatrices& bm = s.modes.matrices;
+  Eigen::MatrixXd P(bm.free_dofs.size(), s.basis.size());
+  for (size_t k = 0; k < s.basis.size(); ++k)
+    for (size_t i = 0; i < bm.free_dofs.size(); ++i)
+      P(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
+          s.modes.modes[static_cast<size_t>(s.basis[k])].shape[bm.free_dofs[i]];
+  return P;
+}
+
+TEST(BladeEquations, RotatingModesCarryTheSectionRotaryInertia) {
+  // The element matrices' mass-radius terms (torsional inertia, propeller moment and
+  // the bending rotary inertia) equal the independent integrals above: the difference
+  // of the foundation's matrices with and without the mass radii, on the same basis.
+  for (double pitch : {0.0, 0.2}) {
+    const BladeSetup s = make(coupled_blade(0.01, 0.03), pitch);
+    model::RotorModel r0 = coupled_blade(0.0, 0.0);
+    const fem::BladeMatrices b0 = fem::assemble_blade(r0, 8, pitch, 1.0);
+    const fem::BladeMatrices& b1 = s.modes.matrices;
+    const Eigen::MatrixXd P = free_basis(s);
+    const auto [R, Rk] = radius_of_gyration_terms(s, pitch);
+    const Eigen::MatrixXd dM = P.transpose() * (b1.mass - b0.mass) * P;
+    const Eigen::MatrixXd dK = P.transpose() * (b1.rotational - b0.rotational) * P;
+    EXPECT_GT(R.norm(), 1e-4);
+    EXPECT_LT((dM - R).norm(), 1e-12) << "pitch " << pitch;
+    EXPECT_LT((dK - Rk).norm(), 1e-12) << "pitch " << pitch;
+  }
 }
 
 TEST(BladeEquations, VacuumLinearizationRecoversRotatingModes) {
   // Linearized about the undeformed blade in vacuum, the implicit inertia and
   // structural operators give the foundation's modal mass (I) and stiffness
   // (omega^2: centrifugal stiffening, lag softening, propeller moment, c.g.
-  // couplings), plus the sections' bending rotary inertia.
+  // couplings, and the sections' rotary inertia, which both carry).
   for (double pitch : {0.0, 0.2}) {
     const BladeSetup s = make(coupled_blade(0.01, 0.03), pitch);
-    const auto [R, Rk] = bending_rotary_inertia(s, pitch);
     AeroOptions ao;
     ao.aerodynamics = false;
     model::StructuralOptions so;
@@ -106,20 +136,16 @@ TEST(BladeEquations, VacuumLinearizationRecoversRotatingModes) {
       // torsion terms the foundation leaves out; the explicit one is the foundation's).
       structure::BladeStructuralOperator op(s.rotor, 8, so, pitch);
       const fem::BladeMatrices& bm = s.modes.matrices;
-      Eigen::MatrixXd P(bm.free_dofs.size(), n);
-      for (int k = 0; k < n; ++k)
-        for (size_t i = 0; i < bm.free_dofs.size(); ++i)
-          P(static_cast<Eigen::Index>(i), k) = s.modes.modes[static_cast<size_t>(s.basis[k])].shape[bm.free_dofs[i]];
+      const Eigen::MatrixXd P = free_basis(s);
       const Eigen::MatrixXd KS = P.transpose() * op.jacobian(Eigen::VectorXd::Zero(P.rows())) * P;
       const Eigen::MatrixXd KI = P.transpose() * (bm.rotational - bm.tension) * P;
-      EXPECT_GT(R.norm(), 1e-4);  // the rotary inertia is there to be checked
       EXPECT_GT(KI.norm(), 0.5);
-      EXPECT_LT((L.M - Eigen::MatrixXd::Identity(n, n) - R).norm(), 1e-10) << "pitch " << pitch;
-      EXPECT_LT((L.K - KS - (KI - Rk)).norm(), 1e-10 * KI.norm()) << "pitch " << pitch << "\n" << L.K - KS - KI + Rk;
+      EXPECT_LT((L.M - Eigen::MatrixXd::Identity(n, n)).norm(), 1e-10) << "pitch " << pitch;
+      EXPECT_LT((L.K - KS - KI).norm(), 1e-10 * KI.norm()) << "pitch " << pitch << "\n" << L.K - KS - KI;
       if (path == model::StructuralPathChoice::Explicit) {
         const Eigen::MatrixXd W2 =
             Eigen::VectorXd::Map(eq.mode_frequencies().data(), n).array().square().matrix().asDiagonal();
-        EXPECT_LT((L.K - W2 + Rk).norm(), 1e-9 * W2.norm());
+        EXPECT_LT((L.K - W2).norm(), 1e-9 * W2.norm());
       }
       // Coriolis forces do no work: the linear damping matrix is gyroscopic.
       EXPECT_LT((L.C + L.C.transpose()).norm(), 1e-12);

@@ -89,6 +89,7 @@ struct PointSetup {
   model::StructuralOptions structure;
   model::TrimSpec trim;
   double mu = 0.0;
+  double density_ratio = 1.0;  // air density / the deck's (SWEEP RHO)
 };
 
 }  // namespace
@@ -104,6 +105,9 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   ao.tip_loss = ff.aero.tip_loss;
   ao.tip_mach = ff.aero.tip_mach;
   ao.noncirculatory = ff.aero.noncirculatory;
+  ao.quarter_chord = ff.aero.quarter_chord;
+  ao.reverse_flow = ff.aero.reverse_flow;
+  ao.radial_drag = ff.aero.radial_drag;
 
   // The points.
   std::vector<PointSetup> points;
@@ -142,6 +146,14 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
           points.push_back(p), values.push_back(v), labels.push_back("ply = " + format("%.1f", v) + " deg");
         }
         break;
+      case model::SweepParameter::Density:
+        out.sweep_parameter = "RHO";
+        for (double v : sw.values) {
+          PointSetup p = base;
+          p.density_ratio = v;
+          points.push_back(p), values.push_back(v), labels.push_back("rho/rho0 = " + format("%.3f", v));
+        }
+        break;
       case model::SweepParameter::Path:
         out.sweep_parameter = "PATH";
         for (int k = 0; k < 3; ++k) {
@@ -167,7 +179,9 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     fp.value = values[k];
     fp.label = labels[k];
     fp.advance_ratio = ps.mu;
-    const BladeEquations eq(rotor, modes, basis, ac.n_elements, ps.structure, ao);
+    model::RotorModel point_rotor = rotor;
+    point_rotor.air_density *= ps.density_ratio;
+    const BladeEquations eq(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
     if (out.mode_labels.empty()) {
       out.mode_labels = eq.mode_labels();
       out.mode_frequencies = eq.mode_frequencies();
@@ -200,6 +214,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     warm_t = fp.trim.variables;
     fp.trim_variables = fp.trim.variables;
     fp.flight = fp.trim.flight;
+    fp.shaft_angles = tp.shaft_angles(fp.trim_variables);
 
     // The deck's response method at the trim, and the trim corrected on its response.
     try {
@@ -223,6 +238,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         fp.flight = tp.flight_state(fp.trim_variables);
         start = fp.response;
       }
+      fp.shaft_angles = tp.shaft_angles(fp.trim_variables);
       if (!fp.response.converged) {
         fp.status = "response failed";
         fp.failure = "the periodic response did not converge:\n" + response_history(fp.response);

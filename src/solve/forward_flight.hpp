@@ -42,6 +42,7 @@ struct FlightPoint {
   std::vector<TrimCorrection> corrections;
   Eigen::VectorXd trim_variables;   // final (after the corrections)
   FlightState flight;               // final
+  Eigen::Vector2d shaft_angles = Eigen::Vector2d::Zero();  // alpha_s, phi_s (rad), final
   PeriodicResponse response;        // the deck's method, on the output azimuths
   Eigen::MatrixXd tip;              // 3 x N: tip lag v/R, flap w/R, torsion phi (rad) at the response azimuths
   RotorLoads loads;

@@ -7,6 +7,7 @@
 #include <complex>
 
 #include "model/uniform_rotor.hpp"
+#include "solve/floquet.hpp"
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
@@ -114,6 +115,118 @@ TEST(ForwardFlight, RigidFlapInHoverWithTheConingPitchRate) {
     EXPECT_NEAR(flap.real, -d, 1e-6);
     EXPECT_NEAR(flap.frequency, std::sqrt(nu2 - d * d), 2e-5) << chord;
   }
+}
+
+TEST(ForwardFlight, QuarterChordRemovesThePitchRateTerm) {
+  // AIRFOIL AOAPT C14: the angle of attack at the aerodynamic centre has no pitch-rate
+  // term, so the coning pitch rate of the test above drops out and the flap exponent
+  // is the classical -gamma/16 +- i sqrt(nu^2 - (gamma/16)^2), nu = 1
+  // (doc/theory/aerodynamic-operator.md, "Variants").
+  const double lock = 6.0, chord = 0.1;
+  const Blade b = rigid_flapping_blade(chord, lock);
+  AeroOptions ao;
+  ao.noncirculatory = false;
+  ao.quarter_chord = true;
+  BladeEquations eq(b.rotor, b.modes, b.basis, 6, {}, ao);
+  const FlightState f;
+  const ModeExponent flap = floquet_stability(eq, f, steady_response(eq, f)).modes[1];
+  ASSERT_EQ(flap.mode, "FLAP1");
+  const double d = lock / 16.0;
+  EXPECT_NEAR(flap.real, -d, 1e-6);
+  EXPECT_NEAR(flap.frequency, std::sqrt(1.0 - d * d), 2e-5);
+  // and the 3/4-chord default keeps it: nu^2 = 1 - gamma c / 12 differs by 0.026 here
+  ao.quarter_chord = false;
+  BladeEquations eq34(b.rotor, b.modes, b.basis, 6, {}, ao);
+  EXPECT_GT(std::abs(floquet_stability(eq34, f, steady_response(eq34, f)).modes[1].frequency - flap.frequency), 0.02);
+}
+
+// The classical flap equation without reverse flow (Peters and Hohenemser 1971), hinge at
+// the axis, zero pitch and inflow, as a first-order system:
+//   beta'' + (gamma/8)(1 + 4/3 mu sin psi) beta' + [nu^2 + (gamma/8)(4/3 mu cos psi + mu^2 sin 2 psi)] beta = 0
+PeriodicMatrix classical_flap_without_reverse_flow(double gamma, double nu, double mu) {
+  return [=](double psi, Eigen::MatrixXd& A) {
+    A.resize(2, 2);
+    A << 0.0, 1.0,
+        -(nu * nu + gamma / 8.0 * (4.0 / 3.0 * mu * std::cos(psi) + mu * mu * std::sin(2 * psi))),
+        -gamma / 8.0 * (1.0 + 4.0 / 3.0 * mu * std::sin(psi));
+  };
+}
+
+TEST(ForwardFlight, RigidFlapWithoutReverseFlowMatchesTheClassicalEquation) {
+  // AIRFOIL REVFLOW NO: the normal-flow lift continued over the reversed region is the
+  // classical U_T (U_T theta - U_P) form, whose Floquet exponents come here from the
+  // classical equation's own transition matrix (a second method). With reverse flow
+  // modelled the exponents at mu = 1 are far from it.
+  const double lock = 6.0;
+  const Blade b = rigid_flapping_blade(1e-5, lock);
+  for (double mu : {0.5, 1.0}) {
+    const auto ref = characteristic_exponents(transition_matrix(classical_flap_without_reverse_flow(lock, 1.0, mu), 2).phi);
+    for (bool reverse : {false, true}) {
+      AeroOptions ao;
+      ao.noncirculatory = false;
+      ao.reverse_flow = reverse;
+      const BladeEquations eq = [&] {
+        model::StructuralOptions so;
+        so.path = model::StructuralPathChoice::Explicit;
+        return BladeEquations(b.rotor, b.modes, b.basis, 6, so, ao);
+      }();
+      FlightState f;
+      f.stream.mu_x = mu;
+      // the undeformed blade is the periodic response: no lift at zero pitch and inflow, no drag
+      PeriodicResponse z;
+      z.converged = true;
+      for (int j = 0; j < 72; ++j) z.psi.push_back(2 * M_PI * j / 72);
+      z.y = z.yd = z.ydd = Eigen::MatrixXd::Zero(eq.size(), 72);
+      EXPECT_LT(max_residual(eq, z, f), 1e-12);
+      const StabilityResult s = floquet_stability(eq, f, z);
+      const ModeExponent& flap = s.modes[1];
+      ASSERT_EQ(flap.mode, "FLAP1");
+      // the reference's upper exponent (and, for a real pair, the lower one)
+      const double dre = std::abs(flap.real - ref[0].exponent.real());
+      const double dim = std::abs(std::abs(flap.imag) - std::abs(ref[0].exponent.imag()));
+      if (!reverse) {
+        EXPECT_LT(dre, 1e-4) << "mu " << mu << ": " << flap.real << " vs " << ref[0].exponent.real();
+        EXPECT_LT(dim, 1e-4) << "mu " << mu << ": " << flap.imag << " vs " << ref[0].exponent.imag();
+      } else if (mu == 1.0) {
+        EXPECT_GT(dre + dim, 1e-2) << "reverse flow modelled, mu " << mu;
+      }
+    }
+  }
+}
+
+TEST(ForwardFlight, RadialDragIsTheSpanwiseDrag) {
+  // AIRFOIL RADDRAG YES adds 1/2 rho c cd |W| W1 along the span. Undeformed blade at
+  // azimuth psi, pitch theta: at the 3/4-chord point eta (ahead of the axis)
+  // W = (mu cos psi + eta cos theta, -(x + mu sin psi), -lambda) in the rotating hub
+  // frame, |W|^2 = (x + mu sin psi)^2 + lambda^2 in the section plane, W1 = W_x: the
+  // hub's radial force grows by int 1/2 rho c cd0 |W| W1 dx and nothing else changes.
+  Blade b = baseline();
+  b.rotor.airfoil.cd0 = 0.012;
+  const double mu = 0.3, lambda = 0.04, theta = 0.1, psi = 0.6;
+  FlightState f;
+  f.controls.theta0 = theta;
+  f.stream.mu_x = mu;
+  f.stream.lambda_induced = lambda;
+  AeroOptions off, on;
+  on.radial_drag = true;
+  const BladeEquations e0(b.rotor, b.modes, b.basis, 8, {}, off), e1(b.rotor, b.modes, b.basis, 8, {}, on);
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(e0.size());
+  const HubLoads h0 = e0.evaluate(z, z, z, psi, f).hub, h1 = e1.evaluate(z, z, z, psi, f).hub;
+  const model::SectionProperties sp = b.rotor.blade.at(0.5);
+  const double eta = sp.xa - 0.5 * sp.chord;
+  // composite Simpson, 2000 intervals (the radial force has no kinks: no tip loss)
+  double F = 0.0;
+  const int N = 2000;
+  for (int i = 0; i <= N; ++i) {
+    const double x = static_cast<double>(i) / N, w = (i == 0 || i == N) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    const double W = std::hypot(x + mu * std::sin(psi), lambda);
+    F += w / (3.0 * N) * 0.5 * b.rotor.air_density * sp.chord * b.rotor.airfoil.cd0 * W *
+         (mu * std::cos(psi) + eta * std::cos(theta));
+  }
+  EXPECT_GT(std::abs(F), 1e-5);
+  EXPECT_NEAR(h1.force[0] - h0.force[0], F, 1e-9 * std::abs(F) + 1e-14);
+  EXPECT_NEAR(h1.force[1], h0.force[1], 1e-14);
+  EXPECT_NEAR(h1.force[2], h0.force[2], 1e-14);
 }
 
 TEST(ForwardFlight, PropulsiveTrimBalancesWeightDragAndMoments) {

@@ -16,9 +16,12 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
   const int n = static_cast<int>(labels.size());
   std::vector<ModeExponent> out(static_cast<size_t>(n));
   std::vector<bool> used(all.size(), false);
-  auto candidate = [&](size_t) { return true; };
+  // A row takes the upper member of a complex pair (frequency >= 0) or a real exponent.
+  auto candidate = [&](size_t k) {
+    return is_real_multiplier(all[k].exponent) || all[k].frequency >= 0.0;
+  };
   for (int m = 0; m < n; ++m) out[static_cast<size_t>(m)].mode = labels[static_cast<size_t>(m)];
-  auto take = [&](int m, size_t k) {
+  auto take = [&](int m, size_t k, bool continued) {
     const IdentifiedExponent& e = all[k];
     ModeExponent& r = out[static_cast<size_t>(m)];
     r.real = e.damping;
@@ -26,8 +29,11 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
     r.frequency = e.frequency;
     const double mag = std::hypot(e.damping, e.frequency);
     r.damping_ratio = mag > 0 ? -e.damping / mag : 0.0;
-    r.participation = e.mode >= 0 ? e.participation[static_cast<size_t>(m)] : 0.0;
+    r.participation = e.participation.empty() ? 0.0 : e.participation[static_cast<size_t>(m)];
     r.found = true;
+    r.index = static_cast<int>(k);
+    r.real_pair = is_real_multiplier(e.exponent);
+    r.continued = continued;
     used[k] = true;
   };
   if (previous && static_cast<int>(previous->size()) == n) {
@@ -43,9 +49,9 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
         }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
     for (const Pair& p : pairs)
-      if (!out[static_cast<size_t>(p.m)].found && !used[p.k]) take(p.m, p.k);
+      if (!out[static_cast<size_t>(p.m)].found && !used[p.k]) take(p.m, p.k, true);
   }
-  // By participation: the upper-branch exponent identified with the mode.
+  // By participation: the candidate identified with the mode.
   for (int m = 0; m < n; ++m) {
     if (out[static_cast<size_t>(m)].found) continue;
     size_t best = all.size();
@@ -53,9 +59,9 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
     for (size_t k = 0; k < all.size(); ++k)
       if (!used[k] && candidate(k) && all[k].mode == m && all[k].participation[static_cast<size_t>(m)] > bp)
         best = k, bp = all[k].participation[static_cast<size_t>(m)];
-    if (best < all.size()) take(m, best);
+    if (best < all.size()) take(m, best, false);
   }
-  // Anything left: the unused exponent with the largest participation of the mode.
+  // Anything left: the unused candidate with the largest participation of the mode.
   for (int m = 0; m < n; ++m) {
     if (out[static_cast<size_t>(m)].found) continue;
     size_t best = all.size();
@@ -63,48 +69,44 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
     for (size_t k = 0; k < all.size(); ++k)
       if (!used[k] && candidate(k) && all[k].participation[static_cast<size_t>(m)] > bp)
         best = k, bp = all[k].participation[static_cast<size_t>(m)];
-    if (best < all.size()) take(m, best);
+    if (best < all.size()) take(m, best, false);
+  }
+  // A real exponent's partner: the unused real exponent of the same multiplier sign and
+  // frequency with the largest share of the row's mode; the row shows the upper member.
+  for (int m = 0; m < n; ++m) {
+    ModeExponent& r = out[static_cast<size_t>(m)];
+    if (!r.found || !r.real_pair) continue;
+    const IdentifiedExponent& e = all[static_cast<size_t>(r.index)];
+    size_t best = all.size();
+    double bp = -1.0;
+    for (size_t k = 0; k < all.size(); ++k)
+      if (!used[k] && is_real_multiplier(all[k].exponent) &&
+          (all[k].exponent.multiplier.real() < 0) == (e.exponent.multiplier.real() < 0) &&
+          std::abs(all[k].frequency - e.frequency) < 1e-9 && all[k].participation[static_cast<size_t>(m)] > bp)
+        best = k, bp = all[k].participation[static_cast<size_t>(m)];
+    if (best == all.size()) continue;
+    used[best] = true;
+    if (all[best].damping > e.damping) {
+      const int lower = r.index;
+      const bool continued = r.continued;
+      take(m, best, continued);
+      r.lower_index = lower;
+    } else {
+      r.lower_index = static_cast<int>(best);
+    }
+    r.lower_real = all[static_cast<size_t>(r.lower_index)].damping;
+  }
+  // Labels: the row's mode where its exponent is mostly that mode, or where the row
+  // continues a labelled row of the previous point; otherwise "mixed".
+  for (int m = 0; m < n; ++m) {
+    ModeExponent& r = out[static_cast<size_t>(m)];
+    if (!r.found) continue;
+    const ExponentLabel l = label_exponent(all[static_cast<size_t>(r.index)].participation, labels, m);
+    const bool prev_labelled = r.continued && previous && (*previous)[static_cast<size_t>(m)].label == r.mode;
+    r.label = l.supported || prev_labelled ? r.mode : l.text;
   }
   return out;
 }
-
-namespace {
-// The exponents of the transition matrix, one per conjugate pair (and every real
-// multiplier), each with its frequency resolved against its partner among the
-// eigenvalues of the averaged system A0 = mean A(psi) (exact in hover, the
-// first approximation in forward flight: it carries the aerodynamic damping's
-// shift of the frequency that the vacuum frequencies do not), and its modal
-// participation with the velocities weighted by 1/|eta| at the resolved frequency.
-std::vector<IdentifiedExponent> identify_with_averaged_system(const std::vector<CharacteristicExponent>& exps,
-                                                              const Eigen::MatrixXd& A0, int n) {
-  Eigen::EigenSolver<Eigen::MatrixXd> es(A0);
-  std::vector<std::complex<double>> est;
-  for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i)
-    if (es.eigenvalues()[i].imag() >= -1e-12) est.push_back(es.eigenvalues()[i]);
-  std::vector<IdentifiedExponent> out;
-  for (const CharacteristicExponent& c : exps) {
-    const double re = c.exponent.real(), im = c.exponent.imag();
-    const bool real_multiplier = std::abs(c.multiplier.imag()) <= 1e-12 * std::abs(c.multiplier);
-    if (!real_multiplier && im < 0.0) continue;  // the conjugate of one kept
-    double best = std::numeric_limits<double>::max(), freq = std::abs(im);
-    for (const auto& s : est)
-      for (double sign : {1.0, -1.0}) {
-        const double f = resolve_frequency(sign * im, s.imag());
-        const double d = std::abs(re - s.real()) + std::abs(f - s.imag());
-        if (d < best) best = d, freq = f;
-      }
-    IdentifiedExponent id;
-    id.exponent = c;
-    id.frequency = freq;
-    id.damping = re;
-    id.participation = modal_participation(c.eigenvector, n, std::hypot(re, freq));
-    id.mode = static_cast<int>(std::max_element(id.participation.begin(), id.participation.end()) -
-                               id.participation.begin());
-    out.push_back(std::move(id));
-  }
-  return out;
-}
-}  // namespace
 
 StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
                                   double rtol) {
@@ -119,7 +121,8 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
   for (const auto& a : A) A0 += a / static_cast<double>(A.size());
   StabilityResult s;
   s.steps = T.steps;
-  s.all = identify_with_averaged_system(characteristic_exponents(T.phi), A0, eq.size());
+  s.labels = eq.mode_labels();
+  s.all = identify_all_exponents(characteristic_exponents(T.phi), A0, eq.mode_frequencies());
   s.modes = mode_exponents(s.all, eq.mode_labels());
   return s;
 }

@@ -9,26 +9,39 @@
 #include <vector>
 
 #include "solve/blade_equations.hpp"
+#include "solve/exponent_labels.hpp"
 #include "solve/floquet.hpp"
 #include "solve/periodic_response.hpp"
 
 namespace imra::solve {
 
-// One row of the exponents table: the exponent of a mode (upper branch,
-// frequency >= 0), per rev.
+// One row of the exponents table: the exponent of a mode, per rev. Of a complex
+// pair the row takes the upper member (frequency >= 0; the conjugate is in `all`);
+// of a real pair (both multipliers real, frequency locked at k/2 per rev) the upper
+// member (larger Re), with the lower one beside it.
 struct ModeExponent {
-  std::string mode;            // LAG1, FLAP1, ...
+  std::string mode;            // the basis mode of the row: LAG1, FLAP1, ...
   double real = 0.0;           // damping, 1/rev (negative: stable)
   double imag = 0.0;           // frequency modulo 1, as ln gives it
   double frequency = 0.0;      // resolved frequency, per rev
   double damping_ratio = 0.0;  // -Re / |eta|
   double participation = 0.0;  // of its mode in the eigenvector
   bool found = false;          // false: no exponent was identified with the mode
+  int index = -1;              // into StabilityResult::all
+  bool real_pair = false;      // the row's exponent is real (locked frequency)
+  double lower_real = 0.0;     // real_pair: Re of the lower member
+  int lower_index = -1;        // real_pair: into all (-1: no partner found)
+  std::string label;           // the row's mode where the participation supports it, else "mixed ..."
+  bool continued = false;      // taken by continuation from the previous sweep point
+  const char* member() const {
+    return !found ? "" : real_pair ? (lower_index >= 0 ? "real pair, upper" : "real") : "complex, upper";
+  }
 };
 
 struct StabilityResult {
   std::vector<ModeExponent> modes;                // in basis order
-  std::vector<IdentifiedExponent> all;            // every exponent (2n)
+  std::vector<IdentifiedExponent> all;            // every exponent (2n), both members of each pair
+  std::vector<std::string> labels;                // the basis' mode labels (of the participations)
   long steps = 0;
 };
 

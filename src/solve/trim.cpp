@@ -43,9 +43,11 @@ TrimProblem::TrimProblem(const BladeEquations& eq, const model::TrimSpec& spec, 
       residual_names_ = {"inflow"};
       start_.resize(1);
       start_ << li;
-      if (spec.inflow == model::InflowModel::None) {
-        // Prescribed controls and no induced inflow: nothing to solve, the flight state is fixed.
-        fixed_ = flight_state(Eigen::VectorXd::Zero(1));
+      if (spec.inflow == model::InflowModel::None || spec.inflow == model::InflowModel::Given) {
+        // Prescribed controls and no induced inflow, or a given uniform one: nothing to
+        // solve, the flight state is fixed.
+        fixed_ = flight_state(
+            Eigen::VectorXd::Constant(1, spec.inflow == model::InflowModel::Given ? spec.given_inflow : 0.0));
         kind_ = Kind::Fixed;
         names_.clear();
         residual_names_.clear();
@@ -97,6 +99,11 @@ FlightState TrimProblem::flight_state(const Eigen::VectorXd& t) const {
     f.stream.ky = k.ky;
   }
   return f;
+}
+
+Eigen::Vector2d TrimProblem::shaft_angles(const Eigen::VectorXd& t) const {
+  if (kind_ == Kind::Propulsive) return {t[3], t[4]};
+  return {spec_.shaft_angle, spec_.lateral_angle};
 }
 
 Eigen::VectorXd TrimProblem::residuals(const Eigen::VectorXd& t, const RotorLoads& L,

@@ -35,6 +35,8 @@ class TrimProblem {
   const std::vector<std::string>& residual_names() const { return residual_names_; }
   Eigen::VectorXd initial_guess() const { return start_; }
   FlightState flight_state(const Eigen::VectorXd& t) const;
+  // The shaft tilts (alpha_s forward, phi_s lateral; rad) at the trim variables t.
+  Eigen::Vector2d shaft_angles(const Eigen::VectorXd& t) const;
   // Scaled trim residuals from the rotor loads and the tip flapping harmonics (w_1c, w_1s).
   Eigen::VectorXd residuals(const Eigen::VectorXd& t, const RotorLoads& loads, const Eigen::Vector2d& flapping) const;
   bool uses_flapping() const { return kind_ == Kind::WindTunnel && spec_.target == model::WindTunnelTarget::Flapping; }
