@@ -199,8 +199,8 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       const aero::FreeStream& fs = p.flight.stream;
       o << "  flight state: shaft angle alpha_s " << f("%.4f deg", p.shaft_angles[0] * kDeg) << " (lateral "
         << f("%.4f deg", p.shaft_angles[1] * kDeg) << "), mu_x " << f("%.6f", fs.mu_x) << ", mu_z "
-        << f("%.6f", fs.lambda_free) << " (through the disk, down), lambda induced " << f("%.6f", fs.lambda_induced)
-        << ", total " << f("%.6f", fs.lambda_free + fs.lambda_induced) << "\n";
+        << f("%.6f", fs.inflow.lambda_free + 0.0) << " (through the disk, down), lambda induced " << f("%.6f", fs.inflow.lambda_induced)
+        << ", total " << f("%.6f", fs.inflow.total()) << "\n";
     }
     if (!p.ok()) o << "  " << p.failure << "\n";
   }
@@ -331,9 +331,9 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                             {"lateral_shaft_angle_deg", q.shaft_angles[1] * kDeg},
                             {"mu_x", fs.mu_x},
                             {"mu_y", fs.mu_y},
-                            {"mu_z", fs.lambda_free},
-                            {"lambda_induced", fs.lambda_induced},
-                            {"lambda_total", fs.lambda_free + fs.lambda_induced},
+                            {"mu_z", fs.inflow.lambda_free + 0.0},
+                            {"lambda_induced", fs.inflow.lambda_induced},
+                            {"lambda_total", fs.inflow.total()},
                             {"theta0_deg", q.flight.controls.theta0 * kDeg},
                             {"theta1c_deg", q.flight.controls.theta1c * kDeg},
                             {"theta1s_deg", q.flight.controls.theta1s * kDeg}};

@@ -25,6 +25,17 @@ IdentifiedExponent exponent(double re, double freq, std::vector<double> particip
   return e;
 }
 
+ModeExponent row(const std::string& mode, double re, double freq, double participation) {
+  ModeExponent m;
+  m.mode = mode;
+  m.label = mode;
+  m.real = re;
+  m.frequency = freq;
+  m.participation = participation;
+  m.found = true;
+  return m;
+}
+
 TEST(ModeExponents, ByParticipationThenByContinuation) {
   // Two modes near a coalescence: the participations have swapped (each exponent
   // is 60 % the other mode), but the exponents have moved little since the last point.
@@ -36,8 +47,8 @@ TEST(ModeExponents, ByParticipationThenByContinuation) {
   EXPECT_DOUBLE_EQ(by_participation[0].participation, 0.6);
 
   std::vector<ModeExponent> previous(2);
-  previous[0] = {"LAG2", -0.101, 0.0, 0.99, 0.1, 0.9, true};
-  previous[1] = {"FLAP2", -0.199, 0.0, 1.11, 0.2, 0.9, true};
+  previous[0] = row("LAG2", -0.101, 0.99, 0.9);
+  previous[1] = row("FLAP2", -0.199, 1.11, 0.9);
   const auto tracked = mode_exponents(all, labels, &previous);
   EXPECT_DOUBLE_EQ(tracked[0].real, -0.10);
   EXPECT_DOUBLE_EQ(tracked[0].frequency, 1.00);
@@ -91,10 +102,8 @@ TEST(ModeExponents, MixedExponentIsLabelledMixed) {
   EXPECT_EQ(l.text, "mixed A 45% / B 40%");
   EXPECT_TRUE(label_exponent({0.5, 0.5}, {"A", "B"}).supported);
   std::vector<ModeExponent> previous(2);
-  previous[0] = {"FLAP2", -0.02, 0.0, 3.30, 0.0, 0.97, true};
-  previous[0].label = "FLAP2";
-  previous[1] = {"TORS1", -0.01, 0.0, 3.25, 0.0, 0.60, true};
-  previous[1].label = "TORS1";
+  previous[0] = row("FLAP2", -0.02, 3.30, 0.97);
+  previous[1] = row("TORS1", -0.01, 3.25, 0.60);
   const auto continued = mode_exponents(all, labels, &previous);
   EXPECT_TRUE(continued[1].continued);
   EXPECT_EQ(continued[1].label, "TORS1");

@@ -1,4 +1,4 @@
-#include "report/run_case.hpp"
+#include "app/run_case.hpp"
 
 #include "report/forward_flight_report.hpp"
 
@@ -11,7 +11,13 @@
 #include "report/listing.hpp"
 #include "report/results_json.hpp"
 
-namespace imra::report {
+namespace imra::app {
+
+using report::listing_text;
+using report::results_json;
+using report::run_summary;
+using report::tip_response_csv;
+using report::write_file_atomically;
 
 namespace {
 // Read, check and build; every diagnostic (warnings too) lands in `diag` and is
@@ -53,14 +59,14 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       o << "  last frequencies:";
       for (size_t i = 0; i < ac.tune.size(); ++i)
         o << " " << ac.tune[i].mode_label << "=" << r.tuning->frequencies[i] << " (target " << ac.tune[i].target << ")";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     }
   }
   r.modes = fem::rotating_modes(ac.rotor, ac.n_elements, ac.modes.pitch);
   try {
     r.basis = fem::select_modal_basis(r.modes, ac.modes);
   } catch (const std::runtime_error& e) {
-    throw SolverFailure(e.what());
+    throw solve::SolverError(e.what());
   }
   for (const auto& L : ac.statics) {
     CaseResults::StaticCase sc{L, solve::solve_static(ac.rotor, ac.n_elements, ac.structure, ac.modes.pitch, L), {}};
@@ -69,7 +75,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
       o << "static solution (" << s.path << " path) did not converge to ||R||/||P|| < " << solve::kStaticTolerance
         << "\n  step  iteration  ||R||/||P||\n";
       for (const auto& h : s.history) o << "  " << h.step << "  " << h.iteration << "  " << h.residual << "\n";
-      throw SolverFailure(o.str());
+      throw solve::SolverError(o.str());
     };
     if (!sc.result.converged) fail(sc.result);
     if (L.compare_paths)
@@ -92,7 +98,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac) {
     // failed points, marked, and run_deck exits non-zero after writing.
     if (!ac.forward.sweep && !r.forward->all_converged()) {
       const solve::FlightPoint& p = r.forward->points.front();
-      throw SolverFailure("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
+      throw solve::SolverError("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
     }
     if (ac.modes.check && ac.forward.stability.requested)
       r.basis_check = solve::check_basis_convergence(ac, ac.rotor, r.modes, *r.forward);
@@ -117,7 +123,7 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   CaseResults r;
   try {
     r = solve_case(std::move(loaded->first), std::move(loaded->second));
-  } catch (const SolverFailure& e) {
+  } catch (const solve::SolverError& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;
   }
@@ -149,4 +155,4 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   return rc;
 }
 
-}  // namespace imra::report
+}  // namespace imra::app
