@@ -108,12 +108,12 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       const std::filesystem::path file = base / a->text("FILE");
       ff.aero.c81_file = file.string();
       try {
-        const aero::AirfoilTable table = aero::AirfoilTable::read_c81(ff.aero.c81_file);
+        ff.aero.table = std::make_shared<const aero::AirfoilTable>(aero::AirfoilTable::read_c81(ff.aero.c81_file));
         // MTIP = 0 reads every section at Mach 0: a warning only where the table has a
         // Mach dependence to lose (more than one Mach number).
-        if (ff.aero.tip_mach == 0.0 && table.mach_count() > 1)
+        if (ff.aero.tip_mach == 0.0 && ff.aero.table->mach_count() > 1)
           diag.warning((*a)["MTIP"].where,
-                       a->describe("MTIP") + " is 0: the table (" + std::to_string(table.mach_count()) +
+                       a->describe("MTIP") + " is 0: the table (" + std::to_string(ff.aero.table->mach_count()) +
                            " Mach numbers) is read at Mach 0 everywhere",
                        (*a)["MTIP"].width);
       } catch (const aero::AirfoilTableError& e) {
