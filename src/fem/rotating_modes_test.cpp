@@ -60,7 +60,13 @@ TEST(CentrifugalTension, TaperedBlade) {
 // principal axes just turn), and the flap mode moves along the pitched normal
 // to the chord, so its lag kinetic-energy fraction is sin^2(theta).
 TEST(RotatingModes, PitchTurnsThePrincipalAxes) {
-  const model::RotorModel r = uniform_blade(0.01, 0.09, 0.002);
+  // Equal mass radii (km1 = km2): the sections' rotary inertia in bending is isotropic,
+  // m km^2 (v'dot^2 + w'dot^2), so the kinetic fractions (which leave out the lag-flap
+  // cross terms of an anisotropic section) are those of the translation alone.
+  model::RotorModel r = uniform_blade(0.01, 0.09, 0.002);
+  auto st = r.blade.stations();
+  for (auto& x : st) x.p.km1 = x.p.km2;
+  r.blade = model::BladeProperties(st);
   const double theta = 30.0 * std::numbers::pi / 180.0;
   const ModalSolution a = rotating_modes(r, 12, 0.0, 0.0);
   const ModalSolution b = rotating_modes(r, 12, theta, 0.0);
