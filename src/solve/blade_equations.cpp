@@ -53,7 +53,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
   airfoil_.quarter_chord = aero.quarter_chord;
   airfoil_.reverse_flow = aero.reverse_flow;
   airfoil_.radial_drag = aero.radial_drag;
-  fd_ = structure.jacobian == model::JacobianChoice::FiniteDifference;
+  fd_ = structure.jacobian == model::JacobianMethod::FiniteDifference;
   fd_step_ = structure.fd_step;
 
   const fem::BladeMatrices& bm = modes.matrices;

@@ -178,7 +178,7 @@ VacuumPoint vacuum_point(double km1, double km2, double tip_twist) {
   AeroOptions ao;
   ao.aerodynamics = false;
   model::StructuralOptions so;
-  so.path = model::StructuralPathChoice::Explicit;
+  so.path = model::StructuralPath::Explicit;
   auto eq = std::make_unique<BladeEquations>(r, modes, basis, 10, so, ao);
   PeriodicResponse z;
   z.converged = true;
