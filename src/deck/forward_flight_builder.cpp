@@ -49,7 +49,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   if (flight && flight->has("CT")) t.weight_coefficient = flight->real("CT");
   if ((t.inflow == model::InflowModel::None || t.inflow == model::InflowModel::Given) &&
       t.kind != model::TrimKind::Prescribed)
-    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = " + inflow + " is for KIND = PRESCR only",
+    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = " + trim->text("INFLOW") + " is for KIND = PRESCR only",
                (*trim)["INFLOW"].width);
   if (const Card* c = deck.first("CONTROL")) {
     t.theta0 = c->real("THETA0");
