@@ -118,6 +118,8 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
       const solve::FlightPoint& p = r.forward->points.front();
       throw solve::SolverError("forward flight (" + p.label + "): " + p.status + "\n" + p.failure);
     }
+    if (ac.modes.check && ac.forward.stability.requested)
+      r.basis_check = solve::check_basis_convergence(ac, ac.rotor, r.modes, *r.forward);
   }
   r.analysis = std::move(ac);
   return r;
@@ -176,6 +178,8 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   out << run_summary(r);
   out << "  wrote " << base << ".out and " << base << ".json\n" << shown_in(figure_out.str(), staging, out_dir);
   err << shown_in(figure_err.str(), staging, out_dir);
+  if (r.basis_check)
+    for (const auto& w : r.basis_check->warnings) err << "imra: " << deck_path << ": warning: " << w << "\n";
   if (r.forward && !r.forward->all_converged()) {
     err << "imra: " << deck_path << ": some sweep points did not converge (marked in the listing and results):\n";
     for (const auto& p : r.forward->points)

@@ -104,7 +104,8 @@ inline const ChoiceTable<model::InflowModel>& inflow_choices() {
                                                  "INFLOW",
                                                  {{"UNIFORM", model::InflowModel::Uniform},
                                                   {"DREES", model::InflowModel::Drees},
-                                                  {"NONE", model::InflowModel::None}}};
+                                                  {"NONE", model::InflowModel::None},
+                                                  {"GIVEN", model::InflowModel::Given}}};
   return t;
 }
 inline const ChoiceTable<model::ResponseMethod>& response_method_choices() {
@@ -121,7 +122,8 @@ inline const ChoiceTable<model::SweepParameter>& sweep_parameter_choices() {
                                                     {{"MU", model::SweepParameter::AdvanceRatio},
                                                      {"CT", model::SweepParameter::Weight},
                                                      {"PLY", model::SweepParameter::PlyAngle},
-                                                     {"PATH", model::SweepParameter::Path}}};
+                                                     {"PATH", model::SweepParameter::Path},
+                                                     {"RHO", model::SweepParameter::Density}}};
   return t;
 }
 

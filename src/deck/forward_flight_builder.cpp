@@ -9,6 +9,7 @@
 #include "deck/content_hash.hpp"
 #include "deck/deck_reader.hpp"
 #include "deck/regular_file.hpp"
+#include "aero/inflow.hpp"
 
 namespace imra::deck {
 
@@ -34,6 +35,13 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   t.kind = choose(*trim, trim_kind_choices());
   t.target = choose(*trim, trim_target_choices());
   t.inflow = choose(*trim, inflow_choices());
+  if (trim->has("LAMBDA")) t.given_inflow = trim->real("LAMBDA");
+  if (trim->has("LAMBDA") && t.inflow != model::InflowModel::Given)
+    diag.warning((*trim)["LAMBDA"].where, trim->describe("LAMBDA") + " is used with INFLOW = GIVEN only",
+                 (*trim)["LAMBDA"].width);
+  if (!trim->has("LAMBDA") && t.inflow == model::InflowModel::Given)
+    diag.error((*trim)["LAMBDA"].where, trim->describe("LAMBDA") + " is required with INFLOW = GIVEN (the uniform "
+               "induced inflow lambda_i / (Omega R))", (*trim)["LAMBDA"].width);
   t.flat_plate = trim->real("FLATPL");
   t.x_cg = nd(*trim, "XCG");
   t.h_cg = nd(*trim, "HCG");
@@ -47,13 +55,9 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                std::string("TRIM KIND = ") + trim->text("KIND") + " needs the thrust (weight) coefficient: FLIGHT field 3 (CT)",
                flight ? (*flight)["CT"].width : 4);
   if (flight && flight->has("CT")) t.weight_coefficient = flight->real("CT");
-  if (t.kind == model::TrimKind::Prescribed && t.inflow != model::InflowModel::None && ff.advance_ratio == 0.0)
-    diag.warning(trim->where,
-                 "TRIM KIND = PRESCR in hover solves the inflow from the thrust; with no thrust the inflow equation is "
-                 "singular (use INFLOW NONE)",
-                 4);
-  if (t.inflow == model::InflowModel::None && t.kind != model::TrimKind::Prescribed)
-    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = NONE is for KIND = PRESCR only",
+  if ((t.inflow == model::InflowModel::None || t.inflow == model::InflowModel::Given) &&
+      t.kind != model::TrimKind::Prescribed)
+    diag.error((*trim)["INFLOW"].where, trim->describe("INFLOW") + " = " + trim->text("INFLOW") + " is for KIND = PRESCR only",
                (*trim)["INFLOW"].width);
   if (const Card* c = deck.first("CONTROL")) {
     t.theta0 = c->real("THETA0");
@@ -62,6 +66,17 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   } else if (t.kind == model::TrimKind::Prescribed) {
     diag.error(trim->where, "TRIM KIND = PRESCR needs a CONTROL card with the prescribed pitch", 4);
   }
+  // Momentum inflow in hover at prescribed pitch: lambda_i^2 = C_T / 2 has no positive root
+  // and a singular derivative when the blade makes no thrust at zero inflow
+  // (doc/theory/inflow.md, "Prescribed controls in hover").
+  if (t.kind == model::TrimKind::Prescribed &&
+      (t.inflow == model::InflowModel::Uniform || t.inflow == model::InflowModel::Drees) && ff.advance_ratio == 0.0 &&
+      !(aero::blade_element_thrust_at_zero_inflow(ac.rotor, t.theta0) > 0.0))
+    diag.warning(trim->where,
+                 "TRIM KIND = PRESCR in hover solves the inflow from the thrust, but the prescribed pitch makes no "
+                 "thrust at zero inflow (blade-element estimate C_T <= 0): the inflow equation is singular (use "
+                 "INFLOW NONE or GIVEN, or a positive collective)",
+                 4);
 
   if (const Card* r = deck.first("PERIOD")) {
     ff.response.method = choose(*r, response_method_choices());
@@ -84,6 +99,9 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     ff.aero.tip_loss = a->real("TIPLOSS");
     ff.aero.tip_mach = a->real("MTIP");
     ff.aero.noncirculatory = a->text("NONCIRC") != "NO";
+    ff.aero.quarter_chord = a->text("AOAPT") == "C14";
+    ff.aero.reverse_flow = a->text("REVFLOW") != "NO";
+    ff.aero.radial_drag = a->text("RADDRAG") == "YES";
     if (a->has("FILE")) {
       // Relative to the file that names it (an INCLUDEd file in a subfolder), never the working folder.
       const FieldValue& fv = (*a)["FILE"];
@@ -97,13 +115,17 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
         try {
           ff.aero.table =
               std::make_shared<const aero::AirfoilTable>(aero::AirfoilTable::parse_c81(table.bytes, ff.aero.c81_file));
+          // MTIP = 0 reads every section at Mach 0: a warning only where the table has a
+          // Mach dependence to lose (more than one Mach number).
+          if (ff.aero.tip_mach == 0.0 && ff.aero.table->mach_count() > 1)
+            diag.warning((*a)["MTIP"].where,
+                         a->describe("MTIP") + " is 0: the table (" + std::to_string(ff.aero.table->mach_count()) +
+                             " Mach numbers) is read at Mach 0 everywhere",
+                         (*a)["MTIP"].width);
         } catch (const aero::AirfoilTableError& e) {
           diag.error(fv.where, a->describe("FILE") + ": the C81 table cannot be used:\n" + e.what(), fv.width);
         }
       }
-      if (ff.aero.tip_mach == 0.0)
-        diag.warning((*a)["MTIP"].where, a->describe("MTIP") + " is 0: the table is read at Mach 0 everywhere",
-                     (*a)["MTIP"].width);
     }
   }
   if (const Card* s = deck.first("SWEEP")) {
@@ -139,6 +161,15 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
         }
         if (sw.parameter == model::SweepParameter::AdvanceRatio && ok && a < 0)
           diag.error((*s)["START"].where, s->describe("START") + " must be >= 0 for MU", (*s)["START"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && a < 0)
+          diag.error((*s)["START"].where, s->describe("START") + " must be >= 0 for RHO", (*s)["START"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && t.kind != model::TrimKind::Prescribed)
+          diag.error((*s)["PARAM"].where, s->describe("PARAM") + " = RHO needs TRIM KIND = PRESCR (no thrust to trim "
+                     "at zero density)", (*s)["PARAM"].width);
+        if (sw.parameter == model::SweepParameter::Density && ok && a == 0.0 &&
+            (t.inflow == model::InflowModel::Uniform || t.inflow == model::InflowModel::Drees))
+          diag.error((*s)["START"].where, s->describe("START") + " = 0 for RHO needs INFLOW NONE or GIVEN (no thrust: "
+                     "the momentum inflow is singular)", (*s)["START"].width);
         if (sw.parameter == model::SweepParameter::Weight && ok && !(a > 0))
           diag.error((*s)["START"].where, s->describe("START") + " must be > 0 for CT", (*s)["START"].width);
         if (sw.parameter == model::SweepParameter::PlyAngle &&

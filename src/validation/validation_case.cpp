@@ -72,6 +72,7 @@ ValidationCase read_validation_case(const std::string& dir) {
       }
       if (!(ss >> tol)) fail("missing tolerance");
       k.tolerance = parse_tolerance(tol);
+      if (k.kind == Check::Kind::Same) ss >> k.other_quantity;
     } catch (const std::invalid_argument&) {
       fail("malformed number or tolerance");
     }

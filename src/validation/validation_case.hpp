@@ -5,7 +5,8 @@
 //   labels  <ctest labels, ';'-separated>
 //   deck    <deck file, relative to the case folder>
 //   check   <quantity>  <table>:<id>   <tolerance>        against a reference table
-//   same    <quantity>  <other deck>   <tolerance>        against a second deck (second method)
+//   same    <quantity>  <other deck>   <tolerance> [<other quantity>]   against a second deck (second
+//                                                      method): the same quantity, or the one named last
 //   rate    <quantity>  <table>:<id>   <n1,n2,...>  <expected>  <tolerance>   observed mesh convergence rate
 // Tolerances: `0.05%` is relative, a bare number absolute.
 #include <string>
@@ -25,6 +26,7 @@ struct Check {
   std::string quantity;
   std::string table, id;      // Reference, Rate
   std::string other_deck;     // Same
+  std::string other_quantity; // Same: the second deck's quantity (empty: `quantity`)
   std::vector<int> meshes;    // Rate
   double expected_rate = 0.0; // Rate
   Tolerance tolerance;

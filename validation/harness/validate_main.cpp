@@ -125,11 +125,11 @@ int main(int argc, char** argv) {
         }
         auto c = lookup_quantity(main, k.quantity, why);
         std::string why2;
-        auto r = lookup_quantity(others[k.other_deck], k.quantity, why2);
+        auto r = lookup_quantity(others[k.other_deck], k.other_quantity.empty() ? k.quantity : k.other_quantity, why2);
         row.computed = c ? g(*c) : "missing: " + why;
         row.reference = r ? g(*r) : "missing: " + why2;
         row.difference = c && r ? diff_text(*c, *r) : "-";
-        row.source = "second deck " + k.other_deck;
+        row.source = "second deck " + k.other_deck + (k.other_quantity.empty() ? "" : ", " + k.other_quantity);
         row.verdict = c && r && within(*c, *r, k.tolerance) ? "PASS" : "FAIL";
       } else {
         const ReferenceValue& rv = reference(k);
