@@ -120,38 +120,28 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   } else {
     out.sweep = true;
     const model::SweepSpec& sw = *ff.sweep;
+    // One point per sweep value: the base point with one parameter set.
+    const auto sweep_values = [&](const char* name, const char* label, auto set) {
+      out.sweep_parameter = name;
+      for (double v : sw.values) {
+        PointSetup p = base;
+        set(p, v);
+        points.push_back(p), values.push_back(v), labels.push_back(format(label, v));
+      }
+    };
     switch (sw.parameter) {
       case model::SweepParameter::AdvanceRatio:
-        out.sweep_parameter = "MU";
-        for (double v : sw.values) {
-          PointSetup p = base;
-          p.mu = v;
-          points.push_back(p), values.push_back(v), labels.push_back("mu = " + format("%.3f", v));
-        }
+        sweep_values("MU", "mu = %.3f", [](PointSetup& p, double v) { p.mu = v; });
         break;
       case model::SweepParameter::Weight:
-        out.sweep_parameter = "CT";
-        for (double v : sw.values) {
-          PointSetup p = base;
-          p.trim.weight_coefficient = v;
-          points.push_back(p), values.push_back(v), labels.push_back("CT = " + format("%.5f", v));
-        }
+        sweep_values("CT", "CT = %.5f", [](PointSetup& p, double v) { p.trim.weight_coefficient = v; });
         break;
       case model::SweepParameter::PlyAngle:
-        out.sweep_parameter = "PLY";
-        for (double v : sw.values) {
-          PointSetup p = base;
-          p.structure.section.ply_angle = v * M_PI / 180.0;
-          points.push_back(p), values.push_back(v), labels.push_back("ply = " + format("%.1f", v) + " deg");
-        }
+        sweep_values("PLY", "ply = %.1f deg",
+                     [](PointSetup& p, double v) { p.structure.section.ply_angle = v * M_PI / 180.0; });
         break;
       case model::SweepParameter::Density:
-        out.sweep_parameter = "RHO";
-        for (double v : sw.values) {
-          PointSetup p = base;
-          p.density_ratio = v;
-          points.push_back(p), values.push_back(v), labels.push_back("rho/rho0 = " + format("%.3f", v));
-        }
+        sweep_values("RHO", "rho/rho0 = %.3f", [](PointSetup& p, double v) { p.density_ratio = v; });
         break;
       case model::SweepParameter::Path:
         out.sweep_parameter = "PATH";
