@@ -22,7 +22,7 @@ endif()
 # The deck layer and the model objects it builds, instrumented (no solvers).
 file(GLOB imra_fuzz_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/deck/*.cpp ${PROJECT_SOURCE_DIR}/src/model/*.cpp)
 list(FILTER imra_fuzz_sources EXCLUDE REGEX "_test\\.cpp$")
-list(APPEND imra_fuzz_sources ${PROJECT_SOURCE_DIR}/src/aero/airfoil_table.cpp)
+list(APPEND imra_fuzz_sources ${PROJECT_SOURCE_DIR}/src/aero/airfoil_table.cpp ${PROJECT_SOURCE_DIR}/src/aero/inflow.cpp)
 add_library(imra_deck_fuzzable STATIC ${imra_fuzz_sources})
 target_include_directories(imra_deck_fuzzable PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(imra_deck_fuzzable PUBLIC Eigen3::Eigen Ceres::ceres)
