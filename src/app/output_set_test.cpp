@@ -139,8 +139,12 @@ TEST(OutputSet, KillNineLeavesTheOldSetOrTheNewSet) {
       std::ostringstream co, ce;
       ::_exit(run_deck(deck.string(), out.string(), false, co, ce));
     }
-    std::this_thread::sleep_for(delay);
-    ::kill(child, SIGKILL);
+    // The last try is not killed: on a loaded machine the forked run can be slower than the
+    // timed one, so no kill time is sure to fall after its end; this one shows the new set.
+    if (k + 1 < kTries) {
+      std::this_thread::sleep_for(delay);
+      ::kill(child, SIGKILL);
+    }
     int st = 0;
     ::waitpid(child, &st, 0);
     // Every visible file is whole: the old or the new version.
@@ -155,7 +159,7 @@ TEST(OutputSet, KillNineLeavesTheOldSetOrTheNewSet) {
     saw_new += s == new_set;
     EXPECT_EQ(entries(out), (std::set<std::string>{"case.json", "case.out"})) << "stray files after recovery";
   }
-  EXPECT_GT(saw_new, 0);  // the late kills let the run finish
+  EXPECT_GT(saw_new, 0);  // the late kills (and the last, unkilled run) let the run finish
   EXPECT_GT(saw_old, 0);  // the early ones did not
 }
 

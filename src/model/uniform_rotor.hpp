@@ -19,7 +19,7 @@ inline RotorModel baseline_rotor(double tip_twist = 0.0) {
   SectionProperties p;
   p.mass = 1.0;
   p.ei_flap = 0.009963734922;
-  p.ei_lag = 0.02990433356;
+  p.ei_lag = 0.03001056074;
   p.gj = 0.002292111211;
   p.km2 = 0.025;
   p.chord = 0.055;
