@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "deck/shear_table.hpp"
 #include "fem/assembly.hpp"
 #include "fem/beam_element.hpp"
 #include "fem/centrifugal_tension.hpp"
@@ -128,9 +129,10 @@ model::JacobianMethod to_choice(JacobianMethod m) {
 
 std::vector<std::pair<double, double>> shear_table() {
   const std::string path = std::string(IMRA_SOURCE_DIR) + "/decks/shear_law_table.dat";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  return structure::read_shear_table_cards(in);
+  deck::Diagnostics diag;
+  auto table = deck::read_shear_table_file(path, diag);
+  if (diag.has_errors()) throw std::runtime_error("cannot read the SHEARTB table " + path);
+  return table.points;
 }
 
 model::StructuralOptions options_for(Variant v, JacobianMethod m = JacobianMethod::Automatic) {

@@ -13,6 +13,7 @@ add_library(imra_core
   deck/card_registry.cpp
   deck/card_docs.cpp
   deck/deck_reader.cpp
+  deck/shear_table.cpp
   deck/regular_file.cpp
   deck/content_hash.cpp
   deck/deck_checker.cpp
@@ -64,6 +65,8 @@ target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_
 target_link_libraries(imra_core PUBLIC imra_io imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json
                       SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunlinsoldense_shared
                       SUNDIALS::sunmatrixdense_shared)
+# fmt formats the listing, the CSV tables and messages inside the sources only (no header uses it).
+target_link_libraries(imra_core PRIVATE fmt::fmt)
 
 # The application layer: the run driver (deck -> model -> solvers -> outputs)
 # and the exit codes; used by the imra command, the validation harness and tests.
@@ -101,6 +104,7 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/solve/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/inertia/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/aero/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)

@@ -7,14 +7,27 @@ target_link_libraries(imra-validate PRIVATE imra_app imra_validation)
 
 set(IMRA_VALIDATION_OUT ${CMAKE_BINARY_DIR}/validation)
 
-# One CTest per case folder; labels come from the case's `labels` line.
+# One CTest per case folder; labels come from the case's `labels` line. Validation cases
+# (cases/*) compare with independent references; regression cases (regression/*) check a
+# deck against the values it was built to reach (its own TUNE targets): they run with the
+# suite (the report figures draw their results) but are reported apart, as regression.
 file(GLOB IMRA_CASES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cases/*)
+file(GLOB IMRA_REGRESSION_CASES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/regression/*)
 set(IMRA_CASE_TESTS "")
-foreach(case_dir ${IMRA_CASES})
+foreach(case_dir ${IMRA_CASES} ${IMRA_REGRESSION_CASES})
   if(NOT EXISTS ${case_dir}/case.txt)
     continue()
   endif()
   get_filename_component(case ${case_dir} NAME)
+  get_filename_component(kind_dir ${case_dir} DIRECTORY)
+  get_filename_component(kind ${kind_dir} NAME)
+  if(kind STREQUAL "regression")
+    set(prefix regression)
+    set(kind_labels regression)
+  else()
+    set(prefix validation)
+    set(kind_labels "")
+  endif()
   file(STRINGS ${case_dir}/case.txt label_line REGEX "^labels")
   string(REGEX REPLACE "^labels[ \t]+" "" labels "${label_line}")
   string(REGEX REPLACE "[ \t]+" ";" labels "${labels}")
@@ -23,11 +36,11 @@ foreach(case_dir ${IMRA_CASES})
   string(REGEX REPLACE "^deck[ \t]+" "" deck_file "${deck_line}")
   get_filename_component(deck_stem "${deck_file}" NAME_WE)
   # The case's labels line may carry `quick` (a case that runs in a few seconds).
-  imra_test(NAME validation.${case} LABELS validation ${labels} TIMEOUT 900
+  imra_test(NAME ${prefix}.${case} LABELS validation ${kind_labels} ${labels} TIMEOUT 900
             COMMAND imra-validate ${case_dir} --reference ${CMAKE_SOURCE_DIR}/reference
-                    --report ${IMRA_VALIDATION_OUT}/cases/${case}.md
+                    --report ${IMRA_VALIDATION_OUT}/${kind}/${case}.md
                     --results ${IMRA_VALIDATION_OUT}/results/${deck_stem}.json)
-  list(APPEND IMRA_CASE_TESTS validation.${case})
+  list(APPEND IMRA_CASE_TESTS ${prefix}.${case})
 endforeach()
 
 # Bad decks: each validation/bad_decks/NAME.deck has NAME.expect (exit code and

@@ -36,6 +36,15 @@ std::set<std::string> entries(const fs::path& d) {
   return r;
 }
 
+// The entries with every run folder of `c` shown as ".c.run-*" (their names carry a pid and a stamp).
+std::multiset<std::string> layout(const fs::path& d, const std::string& c) {
+  std::multiset<std::string> r;
+  for (const auto& n : entries(d)) r.insert(n.rfind("." + c + ".run-", 0) == 0 ? "." + c + ".run-*" : n);
+  return r;
+}
+// What a folder holds after a committed run of case `c` that wrote c.json and c.out.
+std::multiset<std::string> one_set(const std::string& c) { return {c + ".json", c + ".out", c + ".set", "." + c + ".run-*"}; }
+
 // A pid that is certainly not running: a child that has exited and been reaped.
 long dead_pid() {
   const pid_t p = ::fork();
@@ -54,6 +63,18 @@ std::string small_deck(const std::string& title) {
          "MESH, 6\nMODES, 1, 2, 1\nENDDATA\n";
 }
 
+// run_deck in a child process (its pid is gone afterwards, as a previous run's is); its exit code.
+int run_in_child(const fs::path& deck, const fs::path& out) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::ostringstream co, ce;
+    ::_exit(run_deck(deck.string(), out.string(), false, co, ce));
+  }
+  int st = 0;
+  ::waitpid(child, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
 struct Set {
   std::string json, out;
   bool operator==(const Set&) const = default;
@@ -63,18 +84,44 @@ Set read_set(const fs::path& d) { return {slurp(d / "case.json"), slurp(d / "cas
 
 TEST(OutputSet, NothingChangesUntilCommit) {
   const testing::UniqueTempDir tmp("imra_output_set");
-  put(tmp / "c.json", "old json");
-  put(tmp / "c.out", "old listing");
+  {
+    OutputSet set(tmp.path().string(), "c");
+    set.add("c.json", "old json");
+    set.add("c.out", "old listing");
+    set.commit();
+  }
+  EXPECT_EQ(layout(tmp.path(), "c"), one_set("c"));
   {
     OutputSet set(tmp.path().string(), "c");
     set.add("c.json", "new json");
     set.add("c.out", "new listing");
+    set.add("c_tip.csv", "new table");
     EXPECT_EQ(slurp(tmp / "c.json"), "old json");
     // destroyed without commit: a failure before the commit point
   }
   EXPECT_EQ(slurp(tmp / "c.json"), "old json");
   EXPECT_EQ(slurp(tmp / "c.out"), "old listing");
-  EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"c.json", "c.out"}));
+  EXPECT_EQ(layout(tmp.path(), "c"), one_set("c"));
+  {
+    OutputSet set(tmp.path().string(), "c");
+    set.add("c.json", "new json");
+    set.add("c_tip.csv", "new table");
+    set.commit();
+  }
+  // The new set replaces the old one whole: c.out, which it lacks, is gone.
+  EXPECT_EQ(slurp(tmp / "c.json"), "new json");
+  EXPECT_EQ(slurp(tmp / "c_tip.csv"), "new table");
+  EXPECT_EQ(layout(tmp.path(), "c"), (std::multiset<std::string>{"c.json", "c_tip.csv", "c.set", ".c.run-*"}));
+  // The names a user scripts around are links through the one switched link.
+  EXPECT_EQ(fs::read_symlink(tmp / "c.json").string(), "c.set/c.json");
+  EXPECT_EQ(fs::read_symlink(tmp / "c.set").string().rfind(".c.run-", 0), 0u);
+}
+
+// An output folder of the older layout (plain files): the first run replaces them by its set.
+TEST(OutputSet, PlainFilesOfTheOlderLayoutAreReplaced) {
+  const testing::UniqueTempDir tmp("imra_output_plain");
+  put(tmp / "c.json", "old json");
+  put(tmp / "c.out", "old listing");
   {
     OutputSet set(tmp.path().string(), "c");
     set.add("c.json", "new json");
@@ -83,37 +130,43 @@ TEST(OutputSet, NothingChangesUntilCommit) {
   }
   EXPECT_EQ(slurp(tmp / "c.json"), "new json");
   EXPECT_EQ(slurp(tmp / "c.out"), "new listing");
-  EXPECT_EQ(entries(tmp.path()), (std::set<std::string>{"c.json", "c.out"}));
+  EXPECT_EQ(layout(tmp.path(), "c"), one_set("c"));
 }
 
-// What a killed run leaves: a committed folder is rolled forward, a staging folder and
-// stray temporaries of the same case are removed; another case's files are untouched.
-TEST(OutputSet, NextRunFinishesACommittedSetAndRemovesStaleFiles) {
+// What killed runs leave: run folders that are not the current set, temporary links,
+// names that dangle and stray temporaries of the same case are removed; the current
+// set, another case's files and a live process's run folder are untouched.
+TEST(OutputSet, NextRunRemovesWhatKilledRunsLeft) {
   const testing::UniqueTempDir tmp("imra_output_recover");
   const std::string dead = std::to_string(dead_pid());
-  put(tmp / "c.json", "old json");
-  put(tmp / "c.out", "old listing");
-  fs::create_directory(tmp / (".c.commit-" + dead));
-  put(tmp / (".c.commit-" + dead) / "c.json", "new json");  // c.out already renamed:
-  put(tmp / "c.out", "new listing");
-  fs::create_directory(tmp / (".c.partial-" + dead));
-  put(tmp / (".c.partial-" + dead) / "c.json", "half");
+  {
+    OutputSet set(tmp.path().string(), "c");
+    set.add("c.json", "json");
+    set.add("c.out", "listing");
+    set.commit();
+  }
+  fs::create_directory(tmp / (".c.run-" + dead + "-17"));
+  put(tmp / (".c.run-" + dead + "-17") / "c.json", "half");
+  fs::create_symlink(".c.run-" + dead + "-17", tmp / (".c.set-" + dead));
+  fs::create_symlink("c.set/c_tip.csv", tmp / (".c.link-" + dead + "-0"));
+  fs::create_symlink("c.set/c_tip.csv", tmp / "c_tip.csv");  // made before a switch that never came
   put(tmp / (".c.json.tmp" + dead), "half");
   put(tmp / "other.json", "another case");
-  fs::create_directory(tmp / (".other.partial-" + dead));
+  fs::create_directory(tmp / (".other.run-" + dead + "-1"));
   const auto handled = recover_output_set(tmp.path().string(), "c");
-  EXPECT_EQ(handled.size(), 3u);
-  EXPECT_EQ(slurp(tmp / "c.json"), "new json");
-  EXPECT_EQ(slurp(tmp / "c.out"), "new listing");
-  EXPECT_EQ(entries(tmp.path()),
-            (std::set<std::string>{"c.json", "c.out", "other.json", ".other.partial-" + dead}));
-  // A staging folder of a live process (this one) is left alone.
-  fs::create_directory(tmp / (".c.partial-" + std::to_string(::getpid())));
+  EXPECT_EQ(handled.size(), 5u);
+  EXPECT_EQ(slurp(tmp / "c.json"), "json");
+  EXPECT_EQ(slurp(tmp / "c.out"), "listing");
+  std::multiset<std::string> want = one_set("c");
+  want.insert({"other.json", ".other.run-" + dead + "-1"});
+  EXPECT_EQ(layout(tmp.path(), "c"), want);
+  // A run folder of a live process (this one) is left alone.
+  fs::create_directory(tmp / (".c.run-" + std::to_string(::getpid()) + "-5"));
   EXPECT_TRUE(recover_output_set(tmp.path().string(), "c").empty());
 }
 
-// kill -9 at any moment of a run leaves every visible file complete (the old or the new
-// version), and after the next run's recovery either the old set or the new set.
+// kill -9 at any moment of a run leaves the old set or the new set, whole, at once (no
+// recovery needed to read it), and the next run's recovery leaves nothing else.
 TEST(OutputSet, KillNineLeavesTheOldSetOrTheNewSet) {
   const testing::UniqueTempDir tmp("imra_output_kill");
   const fs::path deck = tmp / "case.deck", out = tmp / "out", old_ref = tmp / "old", new_ref = tmp / "new";
@@ -130,7 +183,10 @@ TEST(OutputSet, KillNineLeavesTheOldSetOrTheNewSet) {
   constexpr int kTries = 40;
   for (int k = 0; k < kTries; ++k) {
     fs::remove_all(out);
-    fs::copy(old_ref, out);
+    // The old set, written by another process (as the previous run of a case always is).
+    put(deck, small_deck("old"));
+    ASSERT_EQ(run_in_child(deck, out), kExitOk);
+    put(deck, small_deck("new"));
     // Kill times spread over the whole run, a little past its end.
     const auto delay = std::chrono::microseconds(static_cast<long>(run_us * 1.2 * k / kTries));
     const pid_t child = ::fork();
@@ -147,17 +203,15 @@ TEST(OutputSet, KillNineLeavesTheOldSetOrTheNewSet) {
     }
     int st = 0;
     ::waitpid(child, &st, 0);
-    // Every visible file is whole: the old or the new version.
-    for (const char* f : {"case.json", "case.out"}) {
-      const std::string now = slurp(out / f), was = slurp(old_ref / f), will = slurp(new_ref / f);
-      EXPECT_TRUE(now == was || now == will) << f << " is partial after a kill at " << delay.count() << " us";
-    }
+    // What a user reads right after the kill: the old set or the new set, never a mixture.
+    const Set seen = read_set(out);
+    EXPECT_TRUE(seen == old_set || seen == new_set) << "a mixed or partial set after a kill at " << delay.count() << " us";
     recover_output_set(out.string(), "case");
     const Set s = read_set(out);
-    EXPECT_TRUE(s == old_set || s == new_set) << "a mixed set after a kill at " << delay.count() << " us";
+    EXPECT_TRUE(s == seen) << "recovery changed the visible set after a kill at " << delay.count() << " us";
     saw_old += s == old_set;
     saw_new += s == new_set;
-    EXPECT_EQ(entries(out), (std::set<std::string>{"case.json", "case.out"})) << "stray files after recovery";
+    EXPECT_EQ(layout(out, "case"), one_set("case")) << "stray files after recovery";
   }
   EXPECT_GT(saw_new, 0);  // the late kills (and the last, unkilled run) let the run finish
   EXPECT_GT(saw_old, 0);  // the early ones did not
@@ -190,16 +244,18 @@ TEST(OutputSet, FullDiskLeavesTheOldSetOrTheNewSet) {
       std::ostringstream co, ce;
       put(deck, small_deck("first"));
       const int rc1 = run_deck(deck.string(), out.string(), false, co, ce);
-      auto clean = [&](const std::set<std::string>& want) { return !fs::exists(out) ? want.empty() : entries(out) == want; };
+      auto clean = [&](const std::multiset<std::string>& want) {
+        return !fs::exists(out) ? want.empty() : layout(out, "case") == want;
+      };
       if (rc1 == kExitOutputError) {
         if (ce.str().find(out.string()) == std::string::npos) ::_exit(10);  // the message names the path
         ::_exit(clean({}) ? 1 : 11);
       }
-      if (rc1 != kExitOk || !(read_set(out) == a) || !clean({"case.json", "case.out"})) ::_exit(12);
+      if (rc1 != kExitOk || !(read_set(out) == a) || !clean(one_set("case"))) ::_exit(12);
       put(deck, small_deck("second"));
       const int rc2 = run_deck(deck.string(), out.string(), false, co, ce);
-      if (rc2 == kExitOutputError) ::_exit(read_set(out) == a && clean({"case.json", "case.out"}) ? 2 : 13);
-      ::_exit(rc2 == kExitOk && read_set(out) == b && clean({"case.json", "case.out"}) ? 0 : 14);
+      if (rc2 == kExitOutputError) ::_exit(read_set(out) == a && clean(one_set("case")) ? 2 : 13);
+      ::_exit(rc2 == kExitOk && read_set(out) == b && clean(one_set("case")) ? 0 : 14);
     }
     int st = 0;
     ::waitpid(child, &st, 0);

@@ -38,8 +38,8 @@ TEST(RunCase, Reproducible) {
   std::ostringstream out, err;
   ASSERT_EQ(run_deck((d / "small.deck").string(), (d / "a").string(), false, out, err), kExitOk) << err.str();
   ASSERT_EQ(run_deck((d / "small.deck").string(), (d / "b").string(), false, out, err), kExitOk) << err.str();
-  std::set<std::string> files;
-  for (const auto& e : fs::directory_iterator(d / "a")) files.insert(e.path().filename().string());
+  std::set<std::string> files;  // the run's set, through the link that selects it (report/output_set.hpp)
+  for (const auto& e : fs::directory_iterator(d / "a" / "small.set")) files.insert(e.path().filename().string());
   EXPECT_EQ(files, (std::set<std::string>{"small.json", "small.out", "small_tip.csv"}));
   for (const auto& f : files) EXPECT_EQ(slurp(d / "a" / f), slurp(d / "b" / f)) << f;
 }

@@ -308,16 +308,30 @@ std::vector<CardSpec> declare() {
   return r;
 }
 
-int edit_distance(std::string_view a, std::string_view b) {
-  std::vector<int> prev(b.size() + 1), cur(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) prev[j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = static_cast<int>(i);
-    for (size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+// Levenshtein distance, but only as far as `cap`: the result is min(distance, cap + 1).
+// Only the diagonal band |i - j| <= cap can hold values <= cap, and a row whose band
+// is all above cap ends the search (the fuzzer's long mistyped names made this hot).
+int edit_distance(std::string_view a, std::string_view b, int cap) {
+  const int n = static_cast<int>(a.size()), m = static_cast<int>(b.size());
+  if (std::abs(n - m) > cap) return cap + 1;
+  const int over = cap + 1;
+  std::vector<int> prev(static_cast<size_t>(m) + 1, over), cur(static_cast<size_t>(m) + 1, over);
+  for (int j = 0; j <= std::min(m, cap); ++j) prev[static_cast<size_t>(j)] = j;
+  for (int i = 1; i <= n; ++i) {
+    const int lo = std::max(1, i - cap), hi = std::min(m, i + cap);
+    std::fill(cur.begin(), cur.end(), over);
+    if (i <= cap) cur[0] = i;
+    int row_min = cur[0];
+    for (int j = lo; j <= hi; ++j) {
+      const size_t J = static_cast<size_t>(j);
+      const int v = std::min({prev[J] + 1, cur[J - 1] + 1, prev[J - 1] + (a[static_cast<size_t>(i - 1)] == b[J - 1] ? 0 : 1)});
+      cur[J] = std::min(v, over);
+      row_min = std::min(row_min, cur[J]);
+    }
+    if (row_min > cap) return over;
     std::swap(prev, cur);
   }
-  return prev[b.size()];
+  return std::min(prev[static_cast<size_t>(m)], over);
 }
 
 }  // namespace
@@ -336,7 +350,7 @@ const CardSpec* find_card(std::string_view name) {
 std::vector<std::string> suggest_cards(std::string_view name) {
   std::vector<std::pair<int, std::string>> scored;
   for (const auto& c : card_registry()) {
-    int d = edit_distance(name, c.name);
+    const int d = edit_distance(name, c.name, 2);  // 3 stands for "more than 2"
     bool prefix = name.size() >= 3 && c.name.rfind(name.substr(0, 3), 0) == 0;
     if (d <= 2 || prefix) scored.emplace_back(prefix && d > 2 ? 3 : d, c.name);
   }

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "deck/units.hpp"
 
@@ -33,6 +37,51 @@ TEST(CardRegistry, SuggestionsFindNearNames) {
   EXPECT_EQ(suggest_cards("BLSTAT").front(), "BLSTA");
   EXPECT_EQ(suggest_cards("MODSE").front(), "MODES");
   EXPECT_TRUE(suggest_cards("QQQQQQQ").empty());
+}
+
+// suggest_cards computes its distances only as far as 2; the same suggestions from the
+// full Levenshtein distance written out here, for near and far misspellings of every card.
+TEST(CardRegistry, SuggestionsMatchTheFullEditDistance) {
+  auto full = [](const std::string& a, const std::string& b) {
+    std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
+    for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+    for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
+    for (size_t i = 1; i <= a.size(); ++i)
+      for (size_t j = 1; j <= b.size(); ++j)
+        d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+    return d[a.size()][b.size()];
+  };
+  auto expected = [&](const std::string& name) {
+    std::vector<std::pair<int, std::string>> scored;
+    for (const auto& c : card_registry()) {
+      const int d = full(name, c.name);
+      const bool prefix = name.size() >= 3 && c.name.rfind(name.substr(0, 3), 0) == 0;
+      if (d <= 2 || prefix) scored.emplace_back(prefix && d > 2 ? 3 : d, c.name);
+    }
+    std::sort(scored.begin(), scored.end());
+    std::vector<std::string> out;
+    for (auto& p : scored) out.push_back(p.second);
+    return out;
+  };
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (const auto& c : card_registry())
+    for (int k = 0; k < 12; ++k) {
+      std::string w = c.name;
+      for (int e = 0; e <= k % 5; ++e) {  // 1 to 5 random edits
+        const size_t at = w.empty() ? 0 : rng() % (w.size() + 1);
+        const char ch = static_cast<char>('A' + rng() % 26);
+        switch (rng() % 3) {
+          case 0: w.insert(at, 1, ch); break;
+          case 1: if (at < w.size()) w.erase(at, 1); break;
+          default: if (at < w.size()) w[at] = ch;
+        }
+      }
+      if (k == 11) w += std::string(40, 'Q');
+      EXPECT_EQ(suggest_cards(w), expected(w)) << w;
+      ++checked;
+    }
+  EXPECT_GT(checked, 300);
 }
 
 TEST(CardRegistry, RangeDescriptions) {

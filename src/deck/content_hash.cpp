@@ -1,6 +1,6 @@
 #include "deck/content_hash.hpp"
 
-#include <cstdio>
+#include <fmt/format.h>
 
 namespace imra::deck {
 
@@ -60,9 +60,9 @@ std::string Sha256::hex_digest() {
   for (int i = 7; i >= 0; --i) buf_.push_back(static_cast<unsigned char>(bits >> (8 * i)));
   for (size_t i = 0; i < buf_.size(); i += 64) block(buf_.data() + i);
   buf_.clear();
-  char out[65];
-  for (int i = 0; i < 8; ++i) std::snprintf(out + 8 * i, 9, "%08x", h_[i]);
-  return std::string(out, 64);
+  std::string out;
+  for (int i = 0; i < 8; ++i) fmt::format_to(std::back_inserter(out), "{:08x}", h_[i]);
+  return out;
 }
 
 }  // namespace imra::deck

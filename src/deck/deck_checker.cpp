@@ -99,7 +99,8 @@ bool parse_value(const CardSpec& card, const FieldSpec& f, const std::string& ra
 
 }  // namespace
 
-Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context) {
+namespace {
+Deck check_cards(const DeckText& text, Diagnostics& diag, CardContext context, bool required_cards) {
   Deck deck;
   deck.main_file = text.main_file;
   deck.sha256 = text.sha256;
@@ -199,6 +200,7 @@ Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context) {
 
   // Required cards and minimum counts.
   for (const auto& spec : card_registry()) {
+    if (!required_cards) break;
     if (spec.min_count == 0 || spec.kind == CardKind::Directive || !spec.allowed_in(context)) continue;
     int n = 0;
     for (const auto& rec : text.cards)
@@ -212,6 +214,28 @@ Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context) {
     }
   }
   return deck;
+}
+
+}  // namespace
+
+Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context) {
+  return check_cards(text, diag, context, true);
+}
+
+Deck check_data_file(const DeckText& text, Diagnostics& diag, std::string_view card) {
+  DeckText only = text;
+  only.cards.clear();
+  for (const auto& rec : text.cards) {
+    if (rec.name == card) {
+      only.cards.push_back(rec);
+      continue;
+    }
+    diag.error(rec.where,
+               "card '" + rec.name + "' in a " + std::string(card) + " data file: it may hold only " +
+                   std::string(card) + " cards (and comments)",
+               rec.name_width);
+  }
+  return check_cards(only, diag, CardContext::Deck, false);
 }
 
 Deck read_deck(const std::string& path, Diagnostics& diag, CardContext context) {

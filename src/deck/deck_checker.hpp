@@ -55,6 +55,10 @@ struct Deck {
 // figure specification file.
 Deck check_deck(const DeckText& text, Diagnostics& diag, CardContext context = CardContext::Deck);
 
+// A data file of one card (DeckFileKind::DataFile): every record must be a `card`
+// card (any other is a located error), checked as in a deck; no card is required.
+Deck check_data_file(const DeckText& text, Diagnostics& diag, std::string_view card);
+
 // read_deck_text + check_deck.
 Deck read_deck(const std::string& path, Diagnostics& diag, CardContext context = CardContext::Deck);
 

@@ -240,8 +240,8 @@ struct Reader {
 }  // namespace
 
 namespace {
-DeckText finish(Reader& r, const std::string& path, Diagnostics& diag) {
-  if (!r.ended && !r.out.files_read.empty()) {
+DeckText finish(Reader& r, const std::string& path, Diagnostics& diag, DeckFileKind kind) {
+  if (kind == DeckFileKind::Deck && !r.ended && !r.out.files_read.empty()) {
     SourceLocation at;
     at.file = std::make_shared<const std::string>(path);
     at.line = r.out.echo.empty() ? 1 : r.out.echo.back().line;
@@ -257,11 +257,11 @@ DeckText finish(Reader& r, const std::string& path, Diagnostics& diag) {
 }
 }  // namespace
 
-DeckText read_deck_text(const std::string& path, Diagnostics& diag) {
+DeckText read_deck_text(const std::string& path, Diagnostics& diag, DeckFileKind kind) {
   Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
   r.out.main_file = path;
   r.read_file(path, fs::path(path), 0, nullptr);
-  return finish(r, path, diag);
+  return finish(r, path, diag, kind);
 }
 
 DeckText read_deck_string(const std::string& path, const std::string& bytes, Diagnostics& diag) {
@@ -269,10 +269,10 @@ DeckText read_deck_string(const std::string& path, const std::string& bytes, Dia
   r.out.main_file = path;
   if (bytes.size() > kMaxDeckFileBytes) {
     diag.error(path, "cannot read deck file '" + path + "': larger than the limit for one deck file");
-    return finish(r, path, diag);
+    return finish(r, path, diag, DeckFileKind::Deck);
   }
   r.read_bytes(path, fs::path(path), bytes, 0, nullptr);
-  return finish(r, path, diag);
+  return finish(r, path, diag, DeckFileKind::Deck);
 }
 
 }  // namespace imra::deck

@@ -39,7 +39,11 @@ inline constexpr size_t kMaxDeckFileBytes = 16u * 1024u * 1024u;
 inline constexpr size_t kMaxLineLength = 1024;
 inline constexpr int kMaxIncludeDepth = 32;
 
-DeckText read_deck_text(const std::string& path, Diagnostics& diag);
+// A deck ends with ENDDATA; a data file (a table of cards a card names, e.g. the
+// SHEARTB table of a figure's SHEAR card) is read the same way but needs none.
+enum class DeckFileKind { Deck, DataFile };
+
+DeckText read_deck_text(const std::string& path, Diagnostics& diag, DeckFileKind kind = DeckFileKind::Deck);
 
 // The same from bytes already in memory, as if read from `path` (INCLUDEs are
 // resolved against its folder). Used by the deck fuzzer.

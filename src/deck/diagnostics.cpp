@@ -64,11 +64,18 @@ Echo echo_line(const std::string& line, int column, int width) {
 // Control bytes in a message (deck text quoted in it) as \xNN; line ends kept.
 std::string escape_controls(const std::string& m) {
   static const char* hex = "0123456789abcdef";
+  auto plain = [](unsigned char ch) { return !((ch < 0x20 && ch != '\n') || ch == 0x7f); };
+  if (std::all_of(m.begin(), m.end(), [&](char c) { return plain(static_cast<unsigned char>(c)); })) return m;
   std::string r;
+  r.reserve(m.size() + 16);
   for (char c : m) {
     const unsigned char ch = static_cast<unsigned char>(c);
-    if ((ch < 0x20 && ch != '\n') || ch == 0x7f) r += std::string("\\x") + hex[ch >> 4] + hex[ch & 15];
-    else r += c;
+    if (!plain(ch)) {
+      const char esc[4] = {'\\', 'x', hex[ch >> 4], hex[ch & 15]};
+      r.append(esc, 4);
+    } else {
+      r += c;
+    }
   }
   return r;
 }

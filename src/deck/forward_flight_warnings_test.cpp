@@ -1,4 +1,4 @@
-// Warnings that mean something (issue 11): each warns only when its condition
+// Warnings that mean something: each warns only when its condition
 // holds, and both sides are tested.
 //   - TRIM KIND PRESCR with momentum inflow in hover: only when the prescribed pitch
 //     makes no blade-element thrust at zero inflow (doc/theory/inflow.md);

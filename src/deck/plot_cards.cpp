@@ -112,8 +112,8 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
 
   r.push_back(
       card("SHEAR", "Shear stress-strain laws of a STRESS figure.",
-           "FILE is a SHEARTB table (decks/shear_law_table.dat, tools/make_shear_table.py), read with "
-           "structure::read_shear_table_cards and drawn as the tabulated law; S1 gives the linear law tau = gamma / "
+           "FILE is a SHEARTB table (decks/shear_law_table.dat, tools/make_shear_table.py), read by the "
+           "deck reader as a data file (deck/shear_table.hpp: SHEARTB cards and comments only) and drawn as the tabulated law; S1 gives the linear law tau = gamma / "
            "S1 drawn beside it. Strains are engineering shear strains; stresses in psi. GMAX is the largest strain "
            "shown (blank: the end of the table).",
            false, 0,

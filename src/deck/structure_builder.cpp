@@ -1,5 +1,6 @@
 #include "deck/structure_builder.hpp"
 #include "deck/choice_tables.hpp"
+#include "deck/shear_table.hpp"
 
 namespace imra::deck {
 
@@ -61,15 +62,7 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
     auto points = deck.all("SHEARTB");
     if (table) {
       if (points.size() < 2) diag.error(c->where, "SECTION SHEAR = TABLE needs at least two SHEARTB cards", 7);
-      std::vector<std::pair<double, double>> t;
-      for (size_t i = 0; i < points.size(); ++i) {
-        const Card& k = *points[i];
-        if (i > 0 && !(k.real("STRAIN") > points[i - 1]->real("STRAIN")))
-          diag.error(k["STRAIN"].where, k.describe("STRAIN") + " = " + k.text("STRAIN") +
-                                            " is not greater than the previous point's: strains must increase",
-                     k["STRAIN"].width);
-        t.emplace_back(k.real("STRAIN"), k.real("STRESS"));
-      }
+      std::vector<std::pair<double, double>> t = shear_table_points(points, diag);
       if (!t.empty() && t.front().first == 0.0) t.erase(t.begin());  // the law starts at the origin
       s.shear_table = t;
     } else if (!points.empty()) {

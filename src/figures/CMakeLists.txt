@@ -27,6 +27,7 @@ target_compile_features(imra_figures PUBLIC cxx_std_20)
 # imra_validation: the readers of case.txt and reference/*.csv, so that a VALID
 # figure reads a case exactly as imra-validate does.
 target_link_libraries(imra_figures PUBLIC imra_core imra_plot imra_structure imra_validation)
+target_link_libraries(imra_figures PRIVATE fmt::fmt)
 
 find_package(PNG REQUIRED)  # the tests read the PNG text chunks back
 file(GLOB IMRA_FIGURES_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <fmt/format.h>
 
 namespace imra::figures {
 
@@ -26,11 +27,11 @@ plot::Figure box_section(const BoxSectionData& d, const FigureOptions& o) {
   try {
     sec = structure::thin_walled_box(d.box, structure::BoxMaterials::flanges_and_inner_sides(m0, mL), d.centre);
   } catch (const std::invalid_argument& e) {
-    throw FigureError(std::string("box section: ") + e.what() + " (C = " + fmt(d.box.c) + ", H = " + fmt(d.box.h) +
-                      ", T1 = " + fmt(d.box.t1) + ", T2 = " + fmt(d.box.t2) + ")");
+    throw FigureError(std::string("box section: ") + e.what() + " (C = " + fmt::format("{:.4g}", d.box.c) + ", H = " + fmt::format("{:.4g}", d.box.h) +
+                      ", T1 = " + fmt::format("{:.4g}", d.box.t1) + ", T2 = " + fmt::format("{:.4g}", d.box.t2) + ")");
   }
   const std::string u = d.unit;
-  const std::string lam = d.lambda_deg ? "\\Lambda = " + fmt(*d.lambda_deg, 3) + "\\deg" : "\\Lambda";
+  const std::string lam = d.lambda_deg ? "\\Lambda = " + fmt::format("{:.3g}", *d.lambda_deg) + "\\deg" : "\\Lambda";
 
   plot::Figure fig;
   apply_size(fig, Kind::Section, o);
@@ -162,7 +163,7 @@ plot::Figure box_section(const BoxSectionData& d, const FigureOptions& o) {
   line({all.y1, all.y1}, {zc_line - tick, zc_line + tick});
   line({all.y0, all.y0}, {all.z0 - 4 * px, zc_line - tick}, 0.6);
   line({all.y1, all.y1}, {all.z0 - 4 * px, zc_line - tick}, 0.6);
-  const std::string ctext = "c = " + fmt(c) + " " + u;
+  const std::string ctext = "c = " + fmt::format("{:.4g}", c) + " " + u;
   text_at(0.5 * (all.y0 + all.y1), zc_line - 13 * px, ctext, false, true);
   const double yh_line = all.y1 + 0.11 * c + 40 * px;
   line({yh_line, yh_line}, {all.z0, all.z1});
@@ -170,8 +171,8 @@ plot::Figure box_section(const BoxSectionData& d, const FigureOptions& o) {
   line({yh_line - tick, yh_line + tick}, {all.z1, all.z1});
   line({all.y1 + 4 * px, yh_line + tick}, {all.z1, all.z1}, 0.6);
   line({all.y1 + 4 * px, yh_line + tick}, {all.z0, all.z0}, 0.6);
-  text_at(yh_line + 8 * px, all.zc() + (std::abs(all.zc()) < 12 * px ? 10 * px : 0.0), "h = " + fmt(h) + " " + u);
-  const std::string ttext = "t_1 = " + fmt(d.box.t1) + " " + u + " (horizontal flanges),  t_2 = " + fmt(d.box.t2) +
+  text_at(yh_line + 8 * px, all.zc() + (std::abs(all.zc()) < 12 * px ? 10 * px : 0.0), "h = " + fmt::format("{:.4g}", h) + " " + u);
+  const std::string ttext = "t_1 = " + fmt::format("{:.4g}", d.box.t1) + " " + u + " (horizontal flanges),  t_2 = " + fmt::format("{:.4g}", d.box.t2) +
                             " " + u + " (vertical flanges, halves of t_2/2)";
   // Centre-line names: y_0 below the right end, z_0 beside the top.
   text_at(g.x1 - 6 * px, -10 * px, "y_0", true);

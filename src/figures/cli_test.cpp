@@ -75,8 +75,13 @@ TEST(Cli, MissingFontFailsNamingTheFigureWithoutAnImage) {
   EXPECT_FALSE(fs::exists(png));
   EXPECT_FALSE(fs::exists(t / "out/shapes.png"));
   EXPECT_TRUE(fs::exists(t / "out/cli.json"));  // the results were written before the figures
-  for (const auto& e : fs::directory_iterator(t / "out"))
-    EXPECT_EQ(e.path().string().find(".partial"), std::string::npos) << e.path();
+  int run_folders = 0;  // the one set (report/output_set.hpp), no temporaries
+  for (const auto& e : fs::directory_iterator(t / "out")) {
+    const std::string n = e.path().filename().string();
+    run_folders += n.rfind(".cli.run-", 0) == 0;
+    EXPECT_TRUE(n.find(".link-") == std::string::npos && n.find(".set-") == std::string::npos) << e.path();
+  }
+  EXPECT_EQ(run_folders, 1);
 }
 
 TEST(Cli, ForwardFlightFigureWithoutItsMemberExitsFive) {

@@ -2,8 +2,8 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <regex>
+#include <fmt/format.h>
 
 #include "imra_config.hpp"
 
@@ -82,18 +82,12 @@ std::string escape_markup(const std::string& s) {
   return out;
 }
 
-std::string fmt(double v, int digits) {
-  char b[64];
-  std::snprintf(b, sizeof b, "%.*g", digits, v);
-  return b;
-}
-
 std::string fmt_markup(double v, int digits) {
-  if (v == 0 || !std::isfinite(v)) return fmt(v, digits);
+  if (v == 0 || !std::isfinite(v)) return fmt::format("{:.{}g}", v, digits);
   const int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  if (e > -4 && e < 5) return fmt(v, digits);
+  if (e > -4 && e < 5) return fmt::format("{:.{}g}", v, digits);
   const double m = v / std::pow(10.0, e);
-  std::string mant = fmt(m, digits);
+  std::string mant = fmt::format("{:.{}g}", m, digits);
   if (mant == "10") return fmt_markup(std::copysign(std::pow(10.0, e + 1), v), digits);
   std::string exp = e < 0 ? "\\minus" + std::to_string(-e) : std::to_string(e);
   return (mant == "1" ? std::string() : mant + "\\times") + "10^{" + exp + "}";
@@ -167,7 +161,7 @@ void apply_axes_override(plot::Figure& fig, const AxesOverride& o) {
     if (!lo && !hi) return;
     const double a = lo ? *lo : auto_lo, b = hi ? *hi : auto_hi;
     if (!(b > a))
-      throw FigureError(std::string("AXES: ") + axis + " limits " + fmt(a) + " .. " + fmt(b) + " are not increasing");
+      throw FigureError(std::string("AXES: ") + axis + " limits " + fmt::format("{:.4g}", a) + " .. " + fmt::format("{:.4g}", b) + " are not increasing");
     lim = std::make_pair(a, b);
   };
   for (size_t i = 0; i < fig.panels.size(); ++i) {

@@ -38,9 +38,7 @@ std::string mode_display_name(const std::string& label);
 // Plain text (a deck title, a file name) made safe for the plot markup: \ _ ^ { } $ escaped.
 std::string escape_markup(const std::string& s);
 
-// Number formatting for labels: %.*g without trailing noise ("0.73", "1.25e-06").
-std::string fmt(double v, int digits = 4);
-// The same in plot markup, with a power of ten for very large or small values: "1.25\times10^{\minus6}".
+// Number formatting for labels in plot markup: {:.4g} ("0.73"), with a power of ten for very large or small values: "1.25\times10^{\minus6}".
 std::string fmt_markup(double v, int digits = 4);
 
 // Checked access to a results file (what names the file, for messages).

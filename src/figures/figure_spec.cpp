@@ -11,6 +11,7 @@
 #include "deck/content_hash.hpp"
 #include "deck/deck_checker.hpp"
 #include "deck/plot_request_builder.hpp"
+#include "deck/shear_table.hpp"
 #include "figures/box_section.hpp"
 #include "figures/damping_sweep.hpp"
 #include "figures/fan_diagram.hpp"
@@ -237,20 +238,19 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   if (const Card* sc = d.first("SHEAR"); sc && kind == Kind::Stress) {
     const fs::path p = resolve(*sc, sc->text("FILE"));
     table_shown = shown(p);
-    std::string bytes;
-    if (std::string why = unreadable(p); !why.empty() || !read_bytes(p, bytes)) {
+    if (std::string why = unreadable(p); !why.empty()) {
       field_error(diag, *sc, "FILE",
-                  ": cannot read SHEARTB table '" + sc->text("FILE") + "' (" + shown(fs::absolute(p)) +
-                      "): " + (why.empty() ? "read error" : why));
+                  ": cannot read SHEARTB table '" + sc->text("FILE") + "' (" + shown(fs::absolute(p)) + "): " + why);
     } else {
-      try {
-        std::istringstream in(bytes);
-        sdata.table = structure::read_shear_table_cards(in);
-        if (sdata.table.empty()) field_error(diag, *sc, "FILE", ": '" + table_shown + "' has no SHEARTB cards");
-      } catch (const std::exception& e) {
-        field_error(diag, *sc, "FILE", ": '" + table_shown + "': " + e.what());
-      }
-      table_sha = deck::sha256_hex(bytes);
+      // The deck reader reads the table (a data file): its problems are located in the table itself.
+      const int errors_before = diag.error_count();
+      deck::ShearTableFile t = deck::read_shear_table_file(p.string(), diag);
+      if (diag.error_count() > errors_before)
+        field_error(diag, *sc, "FILE", ": the SHEARTB table '" + table_shown + "' has errors (above)");
+      else if (t.points.empty())
+        field_error(diag, *sc, "FILE", ": '" + table_shown + "' has no SHEARTB cards");
+      sdata.table = std::move(t.points);
+      table_sha = t.sha256;
     }
     sdata.s1 = sc->real("S1");
     if (sc->has("GMAX")) sdata.gamma_max = sc->real("GMAX");

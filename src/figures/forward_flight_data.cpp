@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fmt/format.h>
 
 namespace imra::figures {
 
@@ -63,7 +64,7 @@ TipResponse read_tip_response(const json& results, const std::string& what) {
   if (t.psi_deg.size() < 2) throw FigureError(rwhat + ": 'azimuth_deg' needs at least two azimuths");
   for (size_t i = 0; i < t.psi_deg.size(); ++i) {
     if (t.psi_deg[i] < 0 || t.psi_deg[i] >= 360)
-      throw FigureError(rwhat + ": '" + index_of("azimuth_deg", i) + "' = " + fmt(t.psi_deg[i]) +
+      throw FigureError(rwhat + ": '" + index_of("azimuth_deg", i) + "' = " + fmt::format("{:.4g}", t.psi_deg[i]) +
                         " is outside [0, 360)");
     if (i > 0 && !(t.psi_deg[i] > t.psi_deg[i - 1]))
       throw FigureError(rwhat + ": 'azimuth_deg' is not increasing at index " + std::to_string(i));

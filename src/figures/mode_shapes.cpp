@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 
 #include "plot/style.hpp"
 
@@ -151,7 +152,7 @@ plot::Figure mode_shapes(const nlohmann::json& results, const FigureOptions& o, 
       // Each mode is named in the panel of its own kind; the same colour and marker elsewhere.
       if (own)
         s.label = mode_display_name(m.label) +
-                  (std::isfinite(m.frequency_per_rev) ? ", " + fmt(m.frequency_per_rev, 3) + "/rev" : std::string());
+                  (std::isfinite(m.frequency_per_rev) ? ", " + fmt::format("{:.3g}", m.frequency_per_rev) + "/rev" : std::string());
       s.line = own ? styles[order_in_kind++ % 4] : plot::LineStyle::Dotted;
       s.color = colour;
       s.line_width = 1.7;

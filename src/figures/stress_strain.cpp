@@ -2,13 +2,14 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <fmt/format.h>
 
 #include "structure/stress_strain_law.hpp"
 
 namespace imra::figures {
 
 plot::Figure stress_strain(const ShearLawData& d, const FigureOptions& o) {
-  if (!(d.s1 > 0) || !std::isfinite(d.s1)) throw FigureError("shear law: S1 = " + fmt(d.s1) + " must be > 0");
+  if (!(d.s1 > 0) || !std::isfinite(d.s1)) throw FigureError("shear law: S1 = " + fmt::format("{:.4g}", d.s1) + " must be > 0");
   if (d.table.empty()) throw FigureError("shear law: the table " + d.table_name + " has no SHEARTB pairs");
   std::optional<structure::TabulatedShearLaw> law;
   try {

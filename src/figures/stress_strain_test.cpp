@@ -6,15 +6,17 @@
 #include <fstream>
 
 #include "figures/test_support.hpp"
+#include "deck/shear_table.hpp"
 #include "structure/stress_strain_law.hpp"
 
 namespace imra::figures {
 namespace {
 
 ShearLawData committed_table() {
-  std::ifstream in(std::string(IMRA_SOURCE_DIR) + "/decks/shear_law_table.dat");
+  deck::Diagnostics diag;
   ShearLawData d;
-  d.table = structure::read_shear_table_cards(in);
+  d.table = deck::read_shear_table_file(std::string(IMRA_SOURCE_DIR) + "/decks/shear_law_table.dat", diag).points;
+  EXPECT_FALSE(diag.has_errors());
   d.table_name = "shear_law_table.dat";
   return d;
 }

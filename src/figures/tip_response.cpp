@@ -1,6 +1,7 @@
 #include "figures/tip_response.hpp"
 
 #include <cmath>
+#include <fmt/format.h>
 
 #include "plot/style.hpp"
 
@@ -27,7 +28,7 @@ plot::Figure tip_response(const std::vector<ResultsCase>& cases, const FigureOpt
   bool same_mu = std::isfinite(data[0].advance_ratio);
   for (const auto& d : data) same_mu = same_mu && std::abs(d.advance_ratio - data[0].advance_ratio) < 1e-12;
   const std::string title = cases.size() == 1 ? cases[0].results->value("title", std::string()) : std::string();
-  fig.title = "Blade tip response" + (same_mu ? ", \\mu = " + fmt(data[0].advance_ratio) : std::string()) +
+  fig.title = "Blade tip response" + (same_mu ? ", \\mu = " + fmt::format("{:.4g}", data[0].advance_ratio) : std::string()) +
               (title.empty() ? std::string() : ": " + escape_markup(title));
 
   const char* ylabels[] = {"Lag  $v$_{tip}/$R$", "Flap  $w$_{tip}/$R$", "Torsion  \\phi_{tip} (deg)"};

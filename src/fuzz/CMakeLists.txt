@@ -26,6 +26,7 @@ list(APPEND imra_fuzz_sources ${PROJECT_SOURCE_DIR}/src/aero/airfoil_table.cpp $
 add_library(imra_deck_fuzzable STATIC ${imra_fuzz_sources})
 target_include_directories(imra_deck_fuzzable PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(imra_deck_fuzzable PUBLIC Eigen3::Eigen Ceres::ceres)
+target_link_libraries(imra_deck_fuzzable PRIVATE fmt::fmt)
 target_compile_options(imra_deck_fuzzable PRIVATE ${IMRA_FUZZ_FLAGS})
 
 add_executable(deck_fuzzer deck_fuzzer.cpp)

@@ -4,6 +4,7 @@
 
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
+find_package(fmt REQUIRED)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
 
@@ -29,7 +30,7 @@ target_include_directories(imra_plot PRIVATE ${OSMESA_INCLUDE_DIR})
 target_compile_features(imra_plot PUBLIC cxx_std_20)
 # osmesa.pc lists only -lOSMesa: libOSMesa carries its own GL entry points.
 target_link_libraries(imra_plot PUBLIC imra_io)
-target_link_libraries(imra_plot PRIVATE PNG::PNG Freetype::Freetype ${OSMESA_LIBRARY})
+target_link_libraries(imra_plot PRIVATE PNG::PNG Freetype::Freetype ${OSMESA_LIBRARY} fmt::fmt)
 
 add_executable(imra_plot_examples plot_examples.cpp)
 target_link_libraries(imra_plot_examples PRIVATE imra_plot)

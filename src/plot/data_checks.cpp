@@ -2,16 +2,12 @@
 #include "plot/data_checks.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 
 namespace imra::plot {
 namespace {
 
-std::string number(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+std::string number(double v) { return fmt::format("{:.6g}", v); }
 
 std::string series_name(const Series& s, std::size_t index) {
   return "series " + std::to_string(index + 1) + (s.label.empty() ? "" : " (\"" + s.label + "\")");

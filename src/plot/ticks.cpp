@@ -4,7 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <fmt/format.h>
 
 namespace imra::plot {
 namespace {
@@ -81,9 +81,7 @@ std::pair<double, double> log_limits(double lo, double hi) {
 }
 
 std::string format_tick(double value, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  std::string s = buf;
+  std::string s = fmt::format("{:.{}f}", value, decimals);
   // "-0.00" is zero.
   if (s[0] == '-' && s.find_first_not_of("-0.") == std::string::npos) s.erase(0, 1);
   if (!s.empty() && s[0] == '-') s = kMinus + s.substr(1);

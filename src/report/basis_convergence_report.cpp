@@ -1,8 +1,8 @@
 #include "report/basis_convergence_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <string>
+#include <fmt/format.h>
 
 namespace imra::report {
 
@@ -28,22 +28,15 @@ int basis_convergence_listing(std::ostringstream& o, const solve::BasisConvergen
       point = r.point;
       o << "  point " << point << "\n    mode   ";
       for (size_t k = 0; k < c.levels.size(); ++k) {
-        char b[32];
-        std::snprintf(b, sizeof b, "%14s", ("[" + std::to_string(k) + "] " + std::to_string(c.levels[k].size())).c_str());
-        o << b;
+        o << fmt::format("{:>14}", "[" + std::to_string(k) + "] " + std::to_string(c.levels[k].size()));
       }
       o << "        change   relative\n";
     }
-    char b[64];
-    std::snprintf(b, sizeof b, "    %-6s ", r.mode.c_str());
-    o << b;
+    o << fmt::format("    {:<6} ", r.mode.c_str());
     for (double v : r.real) {
-      if (std::isfinite(v)) std::snprintf(b, sizeof b, "%14.6f", v);
-      else std::snprintf(b, sizeof b, "%14s", "--");
-      o << b;
+      o << (std::isfinite(v) ? fmt::format("{:14.6f}", v) : fmt::format("{:>14}", "--"));
     }
-    std::snprintf(b, sizeof b, "  %12.6f %9.2f %% %s\n", r.change, 100 * r.relative_change, r.exceeds ? "!" : "");
-    o << b;
+    o << fmt::format("  {:12.6f} {:9.2f} % {}\n", r.change, 100 * r.relative_change, r.exceeds ? "!" : "");
   }
   for (size_t k = 1; k < c.levels.size(); ++k)
     if (!c.levels[k].failure.empty()) o << "  basis [" << k << "] failed: " << c.levels[k].failure << "\n";

@@ -1,9 +1,9 @@
 #include "report/forward_flight_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <fmt/format.h>
 
 #include "solve/fourier.hpp"
 
@@ -13,11 +13,6 @@ namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-std::string f(const char* fmt, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
 void heading(std::ostringstream& o, const std::string& h) {
   o << "\n" << h << "\n" << std::string(h.size(), '-') << "\n";
 }
@@ -53,16 +48,13 @@ void exponents_table(std::ostringstream& o, const solve::StabilityResult& s) {
       o << "  " << m.mode << "   (no exponent identified with this mode)\n";
       continue;
     }
-    char b[320];
-    std::snprintf(b, sizeof b, "  %-7s %15.6f %19.6f %16.6f %15.5f %15.3f   %-18s %s%s\n", m.mode.c_str(), m.real,
+    o << fmt::format("  {:<7} {:15.6f} {:19.6f} {:16.6f} {:15.5f} {:15.3f}   {:<18} {}{}\n", m.mode.c_str(), m.real,
                   m.frequency, m.imag, m.damping_ratio, m.participation, m.member(), m.label.c_str(),
                   m.continued && m.label == m.mode ? " (continued)" : "");
-    o << b;
     if (m.real_pair && m.lower_index >= 0) {
       real_pairs = true;
-      std::snprintf(b, sizeof b, "  %-7s %15.6f %19.6f %16.6f %15s %15s   %-18s\n", "", m.lower_real, m.frequency,
+      o << fmt::format("  {:<7} {:15.6f} {:19.6f} {:16.6f} {:>15} {:>15}   {:<18}\n", "", m.lower_real, m.frequency,
                     m.imag, "", "", "real pair, lower");
-      o << b;
     }
   }
   o << "  (member: a complex pair's row is its upper member, frequency >= 0, the conjugate has -frequency;"
@@ -76,12 +68,10 @@ void exponents_table(std::ostringstream& o, const solve::StabilityResult& s) {
     const auto& e = s.all[k];
     const solve::ExponentLabel l = solve::label_exponent(e.participation, s.labels);
     const double mag = std::hypot(e.damping, e.frequency);
-    char b[320];
-    std::snprintf(b, sizeof b, "  %4zu %16.6f %19.6f %11.6f %15.5f   %s %.0f%%, %s %.0f%%%s\n", k, e.damping, e.frequency,
+    o << fmt::format("  {:4d} {:16.6f} {:19.6f} {:11.6f} {:15.5f}   {} {:.0f}%, {} {:.0f}%{}\n", k, e.damping, e.frequency,
                   std::abs(e.exponent.multiplier), mag > 0 ? -e.damping / mag : 0.0, l.first.c_str(),
                   100 * l.first_share, l.second.c_str(), 100 * l.second_share,
                   solve::is_real_multiplier(e.exponent) ? "  (real multiplier)" : "");
-    o << b;
   }
 }
 
@@ -148,24 +138,24 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
                  (ff.trim.inflow == model::InflowModel::Drees    ? "Drees linear inflow"
                   : ff.trim.inflow == model::InflowModel::None  ? "no induced inflow"
                   : ff.trim.inflow == model::InflowModel::Given ? "given uniform inflow lambda_i = " +
-                                                                      f("%.6f", ff.trim.given_inflow)
+                                                                      fmt::format("{:.6f}", ff.trim.given_inflow)
                                                                 : std::string("uniform Glauert inflow")) +
                  ")");
   o << "  strip theory: angle of attack at the " << (ff.aero.quarter_chord ? "quarter chord (no pitch-rate term)"
                                                                             : "three-quarter chord (pitch-rate terms)")
     << ", reversed flow " << (ff.aero.reverse_flow ? "modelled" : "neglected (normal-flow lift continued)")
     << ", radial drag " << (ff.aero.radial_drag ? "on" : "off") << ", apparent mass "
-    << (ff.aero.noncirculatory ? "on" : "off") << ", tip loss B = " << f("%.3f", ff.aero.tip_loss) << "\n";
-  o << "  advance ratio mu = V/(Omega R) " << f("%.4f", ff.advance_ratio);
+    << (ff.aero.noncirculatory ? "on" : "off") << ", tip loss B = " << fmt::format("{:.3f}", ff.aero.tip_loss) << "\n";
+  o << "  advance ratio mu = V/(Omega R) " << fmt::format("{:.4f}", ff.advance_ratio);
   if (ff.trim.kind == model::TrimKind::Propulsive)
-    o << ", C_W " << f("%.5f", ff.trim.weight_coefficient) << ", C_W/sigma "
-      << f("%.4f", ff.trim.weight_coefficient / sigma) << ", f/A " << f("%.4f", ff.trim.flat_plate);
+    o << ", C_W " << fmt::format("{:.5f}", ff.trim.weight_coefficient) << ", C_W/sigma "
+      << fmt::format("{:.4f}", ff.trim.weight_coefficient / sigma) << ", f/A " << fmt::format("{:.4f}", ff.trim.flat_plate);
   else if (ff.trim.kind == model::TrimKind::WindTunnel)
-    o << ", C_T target " << f("%.5f", ff.trim.weight_coefficient) << ", shaft angle "
-      << f("%.3f deg", ff.trim.shaft_angle * kDeg);
+    o << ", C_T target " << fmt::format("{:.5f}", ff.trim.weight_coefficient) << ", shaft angle "
+      << fmt::format("{:.3f} deg", ff.trim.shaft_angle * kDeg);
   else
-    o << ", controls theta0 " << f("%.3f", ff.trim.theta0 * kDeg) << " theta1c " << f("%.3f", ff.trim.theta1c * kDeg)
-      << " theta1s " << f("%.3f deg", ff.trim.theta1s * kDeg);
+    o << ", controls theta0 " << fmt::format("{:.3f}", ff.trim.theta0 * kDeg) << " theta1c " << fmt::format("{:.3f}", ff.trim.theta1c * kDeg)
+      << " theta1s " << fmt::format("{:.3f} deg", ff.trim.theta1s * kDeg);
   o << "\n";
   o << "  response harmonics in the trim: " << ff.response.harmonics << ", tolerance " << ff.trim.tolerance << "\n";
   if (!ff.aero.c81_file.empty())
@@ -180,31 +170,29 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     }
     o << "  iter        cost      |gradient|        |step|\n";
     for (const auto& h : p.trim.history)
-      o << "  " << f("%4.0f", h.iteration) << "  " << f("%12.4e", h.cost) << "  " << f("%12.4e", h.gradient) << "  "
-        << f("%12.4e", h.step) << "\n";
+      o << "  " << fmt::format("{:4d}", h.iteration) << "  " << fmt::format("{:12.4e}", h.cost) << "  " << fmt::format("{:12.4e}", h.gradient) << "  "
+        << fmt::format("{:12.4e}", h.step) << "\n";
     o << "  " << p.trim.message << "\n";
     if (!p.corrections.empty()) {
       o << "  trim corrected on the " << p.response.method << " response:\n  corr   max |trim residual|\n";
-      for (const auto& c : p.corrections) o << "  " << f("%4.0f", c.iteration) << "   " << f("%12.4e", c.trim_residual) << "\n";
+      for (const auto& c : p.corrections) o << "  " << fmt::format("{:4d}", c.iteration) << "   " << fmt::format("{:12.4e}", c.trim_residual) << "\n";
     }
     if (p.trim_variables.size()) {
       o << "  trim variable          value\n";
       for (size_t i = 0; i < r.trim_variable_names.size(); ++i) {
         const std::string& nm = r.trim_variable_names[i];
-        char b[120];
         if (is_angle(nm))
-          std::snprintf(b, sizeof b, "  %-12s %14.6f deg\n", nm.c_str(), p.trim_variables[static_cast<Eigen::Index>(i)] * kDeg);
+          o << fmt::format("  {:<12} {:14.6f} deg\n", nm.c_str(), p.trim_variables[static_cast<Eigen::Index>(i)] * kDeg);
         else
-          std::snprintf(b, sizeof b, "  %-12s %14.8f\n", nm.c_str(), p.trim_variables[static_cast<Eigen::Index>(i)]);
-        o << b;
+          o << fmt::format("  {:<12} {:14.8f}\n", nm.c_str(), p.trim_variables[static_cast<Eigen::Index>(i)]);
       }
     }
     if (p.ok()) {
       const aero::FreeStream& fs = p.flight.stream;
-      o << "  flight state: shaft angle alpha_s " << f("%.4f deg", p.shaft_angles[0] * kDeg) << " (lateral "
-        << f("%.4f deg", p.shaft_angles[1] * kDeg) << "), mu_x " << f("%.6f", fs.mu_x) << ", mu_z "
-        << f("%.6f", fs.inflow.lambda_free + 0.0) << " (through the disk, down), lambda induced " << f("%.6f", fs.inflow.lambda_induced)
-        << ", total " << f("%.6f", fs.inflow.total()) << "\n";
+      o << "  flight state: shaft angle alpha_s " << fmt::format("{:.4f} deg", p.shaft_angles[0] * kDeg) << " (lateral "
+        << fmt::format("{:.4f} deg", p.shaft_angles[1] * kDeg) << "), mu_x " << fmt::format("{:.6f}", fs.mu_x) << ", mu_z "
+        << fmt::format("{:.6f}", fs.inflow.lambda_free + 0.0) << " (through the disk, down), lambda induced " << fmt::format("{:.6f}", fs.inflow.lambda_induced)
+        << ", total " << fmt::format("{:.6f}", fs.inflow.total()) << "\n";
     }
     if (!p.ok()) o << "  " << p.failure << "\n";
   }
@@ -215,7 +203,7 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     o << "\n  point " << p.label << ": " << (p.response.converged ? "converged" : "NOT CONVERGED") << "\n";
     o << "  iter      max |R|       max |dx|\n";
     for (const auto& h : p.response.history)
-      o << "  " << f("%4.0f", h.iteration) << "  " << f("%12.4e", h.residual) << "  " << f("%12.4e", h.correction)
+      o << "  " << fmt::format("{:4d}", h.iteration) << "  " << fmt::format("{:12.4e}", h.residual) << "  " << fmt::format("{:12.4e}", h.correction)
         << "  " << h.note << "\n";
     if (!p.ok() || p.tip.size() == 0) continue;
     const Eigen::MatrixXd c = tip_harmonics(p, 5);
@@ -225,14 +213,12 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       const double a0 = h == 0 ? c(0, 0) : c(0, 2 * h - 1), b0 = h == 0 ? 0.0 : c(0, 2 * h);
       const double a1 = h == 0 ? c(1, 0) : c(1, 2 * h - 1), b1 = h == 0 ? 0.0 : c(1, 2 * h);
       const double a2 = (h == 0 ? c(2, 0) : c(2, 2 * h - 1)) * kDeg, b2 = (h == 0 ? 0.0 : c(2, 2 * h)) * kDeg;
-      char b[200];
-      std::snprintf(b, sizeof b, "  %2d %14.6e %13.6e %13.6e %13.6e %13.6e %13.6e\n", h, a0, b0, a1, b1, a2, b2);
-      o << b;
+      o << fmt::format("  {:2d} {:14.6e} {:13.6e} {:13.6e} {:13.6e} {:13.6e} {:13.6e}\n", h, a0, b0, a1, b1, a2, b2);
     }
     for (const auto& ck : p.checks)
       o << "  cross-check " << ck.method << ": "
-        << (ck.converged ? "max |dy| = " + f("%.3e", ck.max_difference) + " (max |y| = " + f("%.3e", ck.reference) + ", " +
-                               f("%.2e", ck.max_difference / ck.reference) + " relative)"
+        << (ck.converged ? "max |dy| = " + fmt::format("{:.3e}", ck.max_difference) + " (max |y| = " + fmt::format("{:.3e}", ck.reference) + ", " +
+                               fmt::format("{:.2e}", ck.max_difference / ck.reference) + " relative)"
                          : std::string("did not converge"))
         << "\n";
   }
@@ -242,9 +228,7 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     if (!p.ok()) continue;
     o << "  point " << p.label << "\n";
     for (const auto& row : load_rows(p.loads, sigma)) {
-      char b[160];
-      std::snprintf(b, sizeof b, "    %-40s %14.6e\n", row.name, row.value);
-      o << b;
+      o << fmt::format("    {:<40} {:14.6e}\n", row.name, row.value);
     }
   }
 
@@ -262,9 +246,9 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     for (const auto& m : r.mode_labels) o << m << std::string(m.size() < 12 ? 12 - m.size() : 1, ' ');
     o << "   (Re eta, 1/rev)\n";
     for (const auto& p : r.points) {
-      o << "  " << f("%-10.4f", p.value) << "  " << p.status << std::string(p.status.size() < 18 ? 18 - p.status.size() : 1, ' ');
+      o << "  " << fmt::format("{:<10.4f}", p.value) << "  " << p.status << std::string(p.status.size() < 18 ? 18 - p.status.size() : 1, ' ');
       if (p.stability)
-        for (const auto& m : p.stability->modes) o << (m.found ? f("%11.6f ", m.real) : std::string("         -- "));
+        for (const auto& m : p.stability->modes) o << (m.found ? fmt::format("{:11.6f} ", m.real) : std::string("         -- "));
       o << "\n";
       if (p.stability) {
         bool any = false;
@@ -272,7 +256,7 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
         if (any) {
           o << "  " << std::string(10, ' ') << "  " << std::string(18, ' ');
           for (const auto& m : p.stability->modes)
-            o << (m.real_pair && m.lower_index >= 0 ? f("%11.6f ", m.lower_real) : std::string("            "));
+            o << (m.real_pair && m.lower_index >= 0 ? fmt::format("{:11.6f} ", m.lower_real) : std::string("            "));
           o << "  (lower members of real pairs)\n";
         }
       }
@@ -292,18 +276,16 @@ std::string forward_flight_summary(const solve::ForwardFlightResults& r) {
         const std::string& nm = r.trim_variable_names[i];
         const double v = p.trim_variables[static_cast<Eigen::Index>(i)];
         o << (i % 3 == 0 && i > 0 ? "\n          " : "") << " " << nm << " = "
-          << (is_angle(nm) ? f("%.3f deg", v * kDeg) : f("%.5f", v));
+          << (is_angle(nm) ? fmt::format("{:.3f} deg", v * kDeg) : fmt::format("{:.5f}", v));
       }
     }
-    o << "\n    C_T = " << f("%.6f", p.loads.force[2]) << ", response " << p.response.method << " in "
+    o << "\n    C_T = " << fmt::format("{:.6f}", p.loads.force[2]) << ", response " << p.response.method << " in "
       << p.response.history.size() << " iterations\n";
     if (p.stability) {
       o << "    Floquet characteristic exponents (per rev):\n      mode     Re eta   frequency   damping ratio\n";
       for (const auto& m : p.stability->modes) {
         if (!m.found) continue;
-        char b[120];
-        std::snprintf(b, sizeof b, "      %-6s %9.5f %11.4f %15.5f\n", m.mode.c_str(), m.real, m.frequency, m.damping_ratio);
-        o << b;
+        o << fmt::format("      {:<6} {:9.5f} {:11.4f} {:15.5f}\n", m.mode.c_str(), m.real, m.frequency, m.damping_ratio);
       }
     }
   }
@@ -418,10 +400,8 @@ std::vector<std::pair<std::string, std::string>> tip_response_csv(const std::str
     s << "# IMRA tip response, " << p.label << " (" << p.response.method << ")\n";
     s << "psi_deg,lag_v_over_R,flap_w_over_R,torsion_phi_deg\n";
     for (int j = 0; j < p.response.points(); ++j) {
-      char b[160];
-      std::snprintf(b, sizeof b, "%.4f,%.10e,%.10e,%.10e\n", p.response.psi[static_cast<size_t>(j)] * kDeg, p.tip(0, j),
+      s << fmt::format("{:.4f},{:.10e},{:.10e},{:.10e}\n", p.response.psi[static_cast<size_t>(j)] * kDeg, p.tip(0, j),
                     p.tip(1, j), p.tip(2, j) * kDeg);
-      s << b;
     }
     out.emplace_back(r.sweep ? name + "_tip_" + std::to_string(k) + ".csv" : name + "_tip.csv", s.str());
   }

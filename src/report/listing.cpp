@@ -1,9 +1,9 @@
 #include "report/listing.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
+#include <fmt/format.h>
 
 #include "imra_config.hpp"
 #include "model/nondimensional_groups.hpp"
@@ -15,11 +15,6 @@ namespace imra::report {
 
 namespace {
 
-std::string f(const char* fmt, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
 
 std::string pad(std::string s, size_t n) {
   if (s.size() < n) s += std::string(n - s.size(), ' ');
@@ -67,25 +62,25 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
 
   heading(o, "3. REFERENCE SCALES AND NONDIMENSIONAL GROUPS");
   if (rm.scales.dimensional) {
-    o << "  R      = " << f("%.6g", rm.scales.radius) << " m\n";
-    o << "  Omega  = " << f("%.6g", rm.scales.omega) << " rad/s (" << f("%.2f", rm.scales.omega * 30 / std::numbers::pi)
+    o << "  R      = " << fmt::format("{:.6g}", rm.scales.radius) << " m\n";
+    o << "  Omega  = " << fmt::format("{:.6g}", rm.scales.omega) << " rad/s (" << fmt::format("{:.2f}", rm.scales.omega * 30 / std::numbers::pi)
       << " rpm)\n";
-    o << "  m0     = " << f("%.6g", rm.scales.mass_per_length) << " kg/m\n";
+    o << "  m0     = " << fmt::format("{:.6g}", rm.scales.mass_per_length) << " kg/m\n";
     o << "  stiffness scale m0 Omega^2 R^4 = "
-      << f("%.6g", rm.scales.mass_per_length * std::pow(rm.scales.omega, 2) * std::pow(rm.scales.radius, 4))
+      << fmt::format("{:.6g}", rm.scales.mass_per_length * std::pow(rm.scales.omega, 2) * std::pow(rm.scales.radius, 4))
       << " N m^2\n";
   } else {
     o << "  NONDIM deck: R = Omega = m0 = 1; frequencies are per rev only (no Hz)\n";
   }
   for (const auto& g : model::nondimensional_groups(rm))
-    o << "  " << pad(g.symbol, 10) << " = " << pad(f("%.6g", g.value), 12) << "  " << g.definition << "\n";
+    o << "  " << pad(g.symbol, 10) << " = " << pad(fmt::format("{:.6g}", g.value), 12) << "  " << g.definition << "\n";
   o << "  root    : " << (rm.root.type == model::RootType::Hingeless ? "hingeless (clamped)" : "articulated")
     << ", pitch link " << (rm.root.k_pitch ? "elastic" : "rigid") << "\n";
 
   heading(o, "4. FINITE ELEMENTS");
   o << "  " << r.analysis.n_elements << " elements (Hermite cubic lag and flap, quadratic torsion), "
     << r.modes.matrices.mesh.n_dofs() << " dofs, " << r.modes.matrices.free_dofs.size() << " free\n";
-  o << "  modal analysis at collective " << f("%.3f", r.analysis.modes.pitch * 180 / std::numbers::pi) << " deg\n";
+  o << "  modal analysis at collective " << fmt::format("{:.3f}", r.analysis.modes.pitch * 180 / std::numbers::pi) << " deg\n";
   {
     const auto& so = r.analysis.structure;
     const char* paths[] = {"explicit (moderate deflection, sympy-generated, analytic Jacobian available)",
@@ -96,7 +91,7 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
     if (so.path == model::StructuralPath::FullyImplicit) {
       const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
       o << "  section: " << shapes[static_cast<int>(so.section.shape)] << ", width " << so.section.width_ratio
-        << " chord" << (so.section.composite ? ", composite laminae, ply " + f("%.1f", so.section.ply_angle * 180 / std::numbers::pi) + " deg" : std::string())
+        << " chord" << (so.section.composite ? ", composite laminae, ply " + fmt::format("{:.1f}", so.section.ply_angle * 180 / std::numbers::pi) + " deg" : std::string())
         << (so.section.warping ? ", bilinear warping" : "") << (so.section.shear_table ? ", tabulated shear law" : "")
         << "; calibrated at each station to EIFLAP, EILAG, GJ\n";
     }
@@ -105,13 +100,13 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
   if (r.tuning) {
     heading(o, "5. TUNE (Ceres least squares on stiffness scale factors)");
     o << "  it        cost\n";
-    for (const auto& h : r.tuning->history) o << "  " << pad(std::to_string(h.iteration), 4) << f("%12.4e", h.cost) << "\n";
+    for (const auto& h : r.tuning->history) o << "  " << pad(std::to_string(h.iteration), 4) << fmt::format("{:12.4e}", h.cost) << "\n";
     o << "  " << r.tuning->report << "\n";
     o << "  mode    param    target      reached       factor\n";
     for (size_t i = 0; i < r.analysis.tune.size(); ++i) {
       const auto& t = r.analysis.tune[i];
-      o << "  " << pad(t.mode_label, 8) << pad(model::tuned_stiffness_name(t.param), 8) << f("%9.5f", t.target) << "  "
-        << f("%11.8f", r.tuning->frequencies[i]) << "  " << f("%11.6f", r.tuning->factors[i]) << "\n";
+      o << "  " << pad(t.mode_label, 8) << pad(model::tuned_stiffness_name(t.param), 8) << fmt::format("{:9.5f}", t.target) << "  "
+        << fmt::format("{:11.8f}", r.tuning->frequencies[i]) << "  " << fmt::format("{:11.6f}", r.tuning->factors[i]) << "\n";
     }
     o << "  stations after tuning: EIFLAP, EILAG, GJ multiplied by the factors above\n";
   }
@@ -122,11 +117,11 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
   for (int i : reported_modes(r)) {
     const auto& m = r.modes.modes[static_cast<size_t>(i)];
     const bool in = std::find(r.basis.begin(), r.basis.end(), i) != r.basis.end();
-    o << f("%4.0f", i + 1.0) << "  " << pad(m.label, 7) << f("%9.5f", m.frequency) << "  "
-      << (rm.scales.dimensional ? f("%8.3f", m.frequency * rm.scales.omega / (2 * std::numbers::pi)) : "       -")
-      << f("%9.4f", m.kinetic_fractions[0]) << f("%9.4f", m.kinetic_fractions[1]) << f("%9.4f", m.kinetic_fractions[2])
-      << (rm.extensible ? f("%9.4f", m.kinetic_fractions[3]) : std::string())
-      << f("%8.4f", m.structural_damping_ratio) << (in ? "   *" : "") << (m.omega_squared < 0 ? "  DIVERGENT" : "")
+    o << fmt::format("{:4.0f}", i + 1.0) << "  " << pad(m.label, 7) << fmt::format("{:9.5f}", m.frequency) << "  "
+      << (rm.scales.dimensional ? fmt::format("{:8.3f}", m.frequency * rm.scales.omega / (2 * std::numbers::pi)) : "       -")
+      << fmt::format("{:9.4f}", m.kinetic_fractions[0]) << fmt::format("{:9.4f}", m.kinetic_fractions[1]) << fmt::format("{:9.4f}", m.kinetic_fractions[2])
+      << (rm.extensible ? fmt::format("{:9.4f}", m.kinetic_fractions[3]) : std::string())
+      << fmt::format("{:8.4f}", m.structural_damping_ratio) << (in ? "   *" : "") << (m.omega_squared < 0 ? "  DIVERGENT" : "")
       << "\n";
   }
 
@@ -141,8 +136,8 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
     for (const auto& c : r.fan->curves) o << pad("  " + c.label, 10);
     o << "\n";
     for (size_t k = 0; k < r.fan->speed_ratio.size(); ++k) {
-      o << f("%14.4f", r.fan->speed_ratio[k]);
-      for (const auto& c : r.fan->curves) o << f("%10.4f", c.frequency[k]);
+      o << fmt::format("{:14.4f}", r.fan->speed_ratio[k]);
+      for (const auto& c : r.fan->curves) o << fmt::format("{:10.4f}", c.frequency[k]);
       o << "\n";
     }
   }
@@ -154,8 +149,8 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
     int k = 0;
     for (const auto& sc : r.statics) {
       const auto& L = sc.loads;
-      o << "  case " << ++k << ": FY " << f("%.4g", L.tip_fy) << "  FZ " << f("%.4g", L.tip_fz) << "  MX "
-        << f("%.4g", L.tip_mx) << "  PY " << f("%.4g", L.py) << "  PZ " << f("%.4g", L.pz)
+      o << "  case " << ++k << ": FY " << fmt::format("{:.4g}", L.tip_fy) << "  FZ " << fmt::format("{:.4g}", L.tip_fz) << "  MX "
+        << fmt::format("{:.4g}", L.tip_mx) << "  PY " << fmt::format("{:.4g}", L.py) << "  PZ " << fmt::format("{:.4g}", L.pz)
         << (L.rotating ? "  rotating" : "  not rotating") << ", " << L.steps << " load step(s)\n";
       o << "    path             iterations       tip v/R        tip w/R      tip phi  rel. diff. to " << sc.result.path
         << "\n";
@@ -163,14 +158,14 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
         const double dn = std::sqrt(std::pow(s.tip_v - sc.result.tip_v, 2) + std::pow(s.tip_w - sc.result.tip_w, 2) +
                                     std::pow(s.tip_phi - sc.result.tip_phi, 2));
         const double n = std::sqrt(std::pow(sc.result.tip_v, 2) + std::pow(sc.result.tip_w, 2) + std::pow(sc.result.tip_phi, 2));
-        o << "    " << pad(s.path, 16) << f("%6.0f", static_cast<double>(s.history.size())) << "     " << f("%14.7e", s.tip_v)
-          << " " << f("%14.7e", s.tip_w) << " " << f("%12.5e", s.tip_phi) << "  " << f("%.3e", n > 0 ? dn / n : 0.0)
+        o << "    " << pad(s.path, 16) << fmt::format("{:6.0f}", static_cast<double>(s.history.size())) << "     " << fmt::format("{:14.7e}", s.tip_v)
+          << " " << fmt::format("{:14.7e}", s.tip_w) << " " << fmt::format("{:12.5e}", s.tip_phi) << "  " << fmt::format("{:.3e}", n > 0 ? dn / n : 0.0)
           << "\n";
       };
       row(sc.result);
       for (const auto& s : sc.others) row(s);
       o << "    Newton history (" << sc.result.path << "): ";
-      for (const auto& h : sc.result.history) o << f("%.1e", h.residual) << " ";
+      for (const auto& h : sc.result.history) o << fmt::format("{:.1e}", h.residual) << " ";
       o << "\n";
     }
   }
@@ -191,20 +186,20 @@ std::string run_summary(const CaseResults& r) {
   o << "IMRA " << config::version << "  case " << r.analysis.name;
   if (!r.analysis.title.empty()) o << ": " << r.analysis.title;
   o << "\n";
-  o << "  N = " << rm.n_blades << ", gamma = " << f("%.3f", rm.lock_number()) << ", sigma = " << f("%.4f", rm.solidity())
-    << ", c/R = " << f("%.4f", rm.reference_chord()) << ", " << r.analysis.n_elements << " elements\n";
+  o << "  N = " << rm.n_blades << ", gamma = " << fmt::format("{:.3f}", rm.lock_number()) << ", sigma = " << fmt::format("{:.4f}", rm.solidity())
+    << ", c/R = " << fmt::format("{:.4f}", rm.reference_chord()) << ", " << r.analysis.n_elements << " elements\n";
   if (r.tuning) {
     o << "  TUNE converged:";
     for (size_t i = 0; i < r.analysis.tune.size(); ++i)
-      o << " " << r.analysis.tune[i].mode_label << "=" << f("%.4f", r.tuning->frequencies[i]) << " (x"
-        << f("%.4f", r.tuning->factors[i]) << ")";
+      o << " " << r.analysis.tune[i].mode_label << "=" << fmt::format("{:.4f}", r.tuning->frequencies[i]) << " (x"
+        << fmt::format("{:.4f}", r.tuning->factors[i]) << ")";
     o << "\n";
   }
   o << "  rotating modes (per rev):";
   int shown = 0;
   for (const auto& m : r.modes.modes) {
     if (shown++ == 6) break;
-    o << " " << m.label << " " << f("%.4f", m.frequency);
+    o << " " << m.label << " " << fmt::format("{:.4f}", m.frequency);
   }
   o << "\n  modal basis:";
   for (int b : r.basis) o << " " << r.modes.modes[static_cast<size_t>(b)].label;

@@ -1,9 +1,9 @@
 #include "solve/basis_convergence.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <fmt/format.h>
 
 namespace imra::solve {
 
@@ -70,13 +70,10 @@ BasisConvergence check_basis_convergence(const model::AnalysisCase& ac, const mo
         row.exceeds = row.relative_change > out.tolerance;
       }
       if (row.exceeds) {
-        char b[320];
-        std::snprintf(b, sizeof b,
-                      "%s, %s: Re eta = %.6f /rev with the deck's %d-mode basis moves to %.6f /rev with %d modes "
-                      "(%.1f %%, more than MODES CHKTOL = %.1f %%): the basis is not converged for this mode",
+        out.warnings.push_back(fmt::format("{}, {}: Re eta = {:.6f} /rev with the deck's {:d}-mode basis moves to {:.6f} /rev with {:d} modes "
+                      "({:.1f} %, more than MODES CHKTOL = {:.1f} %): the basis is not converged for this mode",
                       fp.label.c_str(), m.mode.c_str(), m.real, out.levels.front().size(), last,
-                      out.levels.back().size(), 100 * row.relative_change, 100 * out.tolerance);
-        out.warnings.push_back(b);
+                      out.levels.back().size(), 100 * row.relative_change, 100 * out.tolerance));
       }
       out.rows.push_back(std::move(row));
     }

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
+#include <fmt/format.h>
 
 namespace imra::solve {
 
@@ -95,10 +95,8 @@ ExponentLabel label_exponent(const std::vector<double>& p, const std::vector<std
   if (l.supported) {
     l.text = l.first;
   } else {
-    char b[160];
-    std::snprintf(b, sizeof b, "mixed %s %.0f%% / %s %.0f%%", l.first.c_str(), 100 * l.first_share, l.second.c_str(),
+    l.text = fmt::format("mixed {} {:.0f}% / {} {:.0f}%", l.first.c_str(), 100 * l.first_share, l.second.c_str(),
                   100 * l.second_share);
-    l.text = b;
   }
   return l;
 }

@@ -1,8 +1,8 @@
 #include "solve/forward_flight.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
+#include <fmt/format.h>
 
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
@@ -12,12 +12,6 @@
 namespace imra::solve {
 
 namespace {
-
-std::string format(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
 
 Eigen::Vector2d tip_flapping(const BladeEquations& eq, const PeriodicResponse& r) {
   Eigen::VectorXd w(r.points());
@@ -30,9 +24,7 @@ std::string trim_history(const TrimResult& t) {
   std::ostringstream s;
   s << "  coupled trim (harmonic balance + trim equations, Ceres LM):\n  iter        cost      |gradient|        |step|\n";
   for (const auto& h : t.history) {
-    char b[160];
-    std::snprintf(b, sizeof b, "  %4d  %12.4e  %12.4e  %12.4e\n", h.iteration, h.cost, h.gradient, h.step);
-    s << b;
+    s << fmt::format("  {:4d}  {:12.4e}  {:12.4e}  {:12.4e}\n", h.iteration, h.cost, h.gradient, h.step);
   }
   s << "  " << t.message;
   return s.str();
@@ -42,9 +34,7 @@ std::string response_history(const PeriodicResponse& r) {
   std::ostringstream s;
   s << "  " << r.method << " (tolerance " << r.tolerance << "):\n  iter      max |R|       max |dx|\n";
   for (const auto& h : r.history) {
-    char b[200];
-    std::snprintf(b, sizeof b, "  %4d  %12.4e  %12.4e  %s\n", h.iteration, h.residual, h.correction, h.note.c_str());
-    s << b;
+    s << fmt::format("  {:4d}  {:12.4e}  {:12.4e}  {}\n", h.iteration, h.residual, h.correction, h.note.c_str());
   }
   return s.str();
 }
@@ -116,7 +106,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   if (!ff.sweep) {
     points.push_back(base);
     values.push_back(ff.advance_ratio);
-    labels.push_back("mu = " + format("%.3f", ff.advance_ratio));
+    labels.push_back("mu = " + fmt::format("{:.3f}", ff.advance_ratio));
   } else {
     out.sweep = true;
     const model::SweepSpec& sw = *ff.sweep;
@@ -126,22 +116,22 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       for (double v : sw.values) {
         PointSetup p = base;
         set(p, v);
-        points.push_back(p), values.push_back(v), labels.push_back(format(label, v));
+        points.push_back(p), values.push_back(v), labels.push_back(fmt::format(fmt::runtime(label), v));
       }
     };
     switch (sw.parameter) {
       case model::SweepParameter::AdvanceRatio:
-        sweep_values("MU", "mu = %.3f", [](PointSetup& p, double v) { p.mu = v; });
+        sweep_values("MU", "mu = {:.3f}", [](PointSetup& p, double v) { p.mu = v; });
         break;
       case model::SweepParameter::Weight:
-        sweep_values("CT", "CT = %.5f", [](PointSetup& p, double v) { p.trim.weight_coefficient = v; });
+        sweep_values("CT", "CT = {:.5f}", [](PointSetup& p, double v) { p.trim.weight_coefficient = v; });
         break;
       case model::SweepParameter::PlyAngle:
-        sweep_values("PLY", "ply = %.1f deg",
+        sweep_values("PLY", "ply = {:.1f} deg",
                      [](PointSetup& p, double v) { p.structure.section.ply_angle = v * M_PI / 180.0; });
         break;
       case model::SweepParameter::Density:
-        sweep_values("RHO", "rho/rho0 = %.3f", [](PointSetup& p, double v) { p.density_ratio = v; });
+        sweep_values("RHO", "rho/rho0 = {:.3f}", [](PointSetup& p, double v) { p.density_ratio = v; });
         break;
       case model::SweepParameter::Path:
         out.sweep_parameter = "PATH";

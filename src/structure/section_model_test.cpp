@@ -8,6 +8,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "deck/shear_table.hpp"
 #include "fem/assembly.hpp"
 #include "structure/blade_structural_operator.hpp"
 #include "structure/section_resultants.hpp"
@@ -107,8 +108,10 @@ TEST(SectionModel, TabulatedShearLaw) {
     const auto Sb = section_resultants(b, g, GeometricPitch{});
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(Sb[j], Sa[j], 1e-12 * (std::abs(Sa[j]) + 1e-12)) << tau << " " << j;
   }
-  std::ifstream in(std::string(IMRA_SOURCE_DIR) + "/decks/shear_law_table.dat");
-  const SectionModel c = equivalent_rectangle(kBaseline, 0.0275, read_shear_table_cards(in));
+  deck::Diagnostics diag;
+  const auto table = deck::read_shear_table_file(std::string(IMRA_SOURCE_DIR) + "/decks/shear_law_table.dat", diag);
+  ASSERT_FALSE(diag.has_errors());
+  const SectionModel c = equivalent_rectangle(kBaseline, 0.0275, table.points);
   GeneralizedStrains<double> big{0.0, 0.0, 0.5, 0.0};  // large twist: shear strains up to ~0.009
   const double linear_torque = section_resultants(a, big, GeometricPitch{})[2];
   const double table_torque = section_resultants(c, big, GeometricPitch{})[2];

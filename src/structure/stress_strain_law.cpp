@@ -1,7 +1,5 @@
 #include "structure/stress_strain_law.hpp"
 
-#include <cctype>
-#include <sstream>
 #include <stdexcept>
 
 namespace imra::structure {
@@ -67,31 +65,5 @@ std::size_t TabulatedShearLaw::segment(double g) const {
 }
 
 double TabulatedShearLaw::slope(double gamma) const { return slope_[segment(gamma < 0.0 ? -gamma : gamma)]; }
-
-std::vector<std::pair<double, double>> read_shear_table_cards(std::istream& in) {
-  std::vector<std::pair<double, double>> table;
-  std::string line;
-  int line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    std::size_t first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '$') continue;
-    for (char& ch : line) {
-      if (ch == ',') ch = ' ';
-    }
-    std::istringstream fields(line);
-    std::string name;
-    fields >> name;
-    for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-    if (name != "SHEARTB") continue;
-    double strain = 0.0, stress = 0.0;
-    std::string extra;
-    if (!(fields >> strain >> stress) || (fields >> extra)) {
-      throw std::runtime_error("read_shear_table_cards: malformed SHEARTB card on line " + std::to_string(line_no));
-    }
-    table.emplace_back(strain, stress);
-  }
-  return table;
-}
 
 }  // namespace imra::structure

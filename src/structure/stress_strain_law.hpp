@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <concepts>
-#include <istream>
 #include <string>
 #include <utility>
 #include <variant>
@@ -154,12 +153,5 @@ template <typename T>
 SectionStress<T> evaluate(const StressStrainLaw& law, const SectionStrain<T>& e) {
   return std::visit([&](const auto& l) { return l(e); }, law);
 }
-
-/// Reads the (strain, stress) pairs of the SHEARTB cards of a card-format
-/// include (tools/make_shear_table.py): lines starting with '$' are comments;
-/// data lines are "SHEARTB, <strain>, <stress>" (free field, commas and/or
-/// blanks); other cards are ignored.  Throws std::runtime_error on a malformed
-/// SHEARTB card.
-std::vector<std::pair<double, double>> read_shear_table_cards(std::istream& in);
 
 }  // namespace imra::structure

@@ -1,6 +1,8 @@
 // Tests of structure/stress_strain_law.hpp.
 #include "structure/stress_strain_law.hpp"
 
+#include "deck/shear_table.hpp"
+
 #include <ceres/jet.h>
 #include <gtest/gtest.h>
 
@@ -49,8 +51,9 @@ ShearTableFile read_committed_table() {
   std::stringstream buffer;
   buffer << in.rdbuf();
   ShearTableFile f;
-  std::istringstream cards(buffer.str());
-  f.cards = read_shear_table_cards(cards);
+  deck::Diagnostics diag;
+  f.cards = deck::read_shear_table_file(IMRA_STRUCTURE_SHEAR_TABLE, diag).points;
+  if (diag.has_errors()) throw std::runtime_error(std::string("errors in ") + IMRA_STRUCTURE_SHEAR_TABLE);
   std::istringstream lines(buffer.str());
   std::string line;
   const std::string rel_key = "$ max relative interpolation error:";
@@ -201,12 +204,6 @@ TEST(TabulatedShearLaw, ImplicitOriginScaleAndValidation) {
   EXPECT_THROW(TabulatedShearLaw({0.02, 0.01}, {1.0, 2.0}), std::invalid_argument);
   EXPECT_THROW(TabulatedShearLaw({-0.01, 0.01}, {1.0, 2.0}), std::invalid_argument);
   EXPECT_THROW(TabulatedShearLaw(std::vector<double>{}, std::vector<double>{}), std::invalid_argument);
-  std::istringstream bad("$ comment\nSHEARTB, 0.1\n");
-  EXPECT_THROW(read_shear_table_cards(bad), std::runtime_error);
-  std::istringstream good("$ c\nOTHER, 1, 2\n  sheartb 0.1 ,  5\n");
-  const auto t = read_shear_table_cards(good);
-  ASSERT_EQ(t.size(), 1u);
-  EXPECT_DOUBLE_EQ(t[0].second, 5.0);
 }
 
 }  // namespace
