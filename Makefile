@@ -57,13 +57,16 @@ docs: build
 	$(BUILD_DIR)/bin/imra cards --markdown > doc/deck-reference.md
 	$(BUILD_DIR)/bin/imra cards --template > decks/template.deck
 
-# ASan + UBSan build (RelWithDebInfo) in its own folder, then the quick tests under it
-# (doc/fuzzing.md). LeakSanitizer ignores the one leak inside libOSMesa itself.
+# ASan + UBSan build in its own folder, then the quick tests under it (doc/fuzzing.md).
+# RelWithDebInfo at -O1 with line tables only (-g1): what ASan recommends, and the
+# cheapest build that still gives file:line in every report. LeakSanitizer ignores the
+# one leak inside libOSMesa itself.
 SANITIZE_DIR    ?= build-asan
 SANITIZE_LABELS ?= quick
 SANITIZE_FLAGS   = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize:
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CXX) \
+	      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
 	      -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
 	      -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)"
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)

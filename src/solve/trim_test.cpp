@@ -14,21 +14,9 @@
 namespace imra::solve {
 namespace {
 
-// A small blade: the trim problem uses only its lift slope and solidity.
-model::SectionProperties small_section() {
-  model::SectionProperties p;
-  p.mass = 1.0;
-  p.ei_flap = 0.00996;
-  p.ei_lag = 0.0299;
-  p.gj = 0.00229;
-  p.km1 = 0.003;
-  p.km2 = 0.025;
-  p.chord = 0.055;
-  return p;
-}
-
+// The baseline blade on a coarse mesh: the trim problem uses only its lift slope and solidity.
 struct SmallBlade {
-  model::RotorModel rotor = model::uniform_rotor(small_section());
+  model::RotorModel rotor = model::baseline_rotor();
   fem::ModalSolution modes;
   std::vector<int> basis;
   SmallBlade() {

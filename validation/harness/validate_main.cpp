@@ -166,7 +166,11 @@ int main(int argc, char** argv) {
 
   std::ostringstream md;
   md << "### " << vc.name << ": " << vc.title << "\n\n";
-  md << "Deck `validation/cases/" << vc.name << "/" << vc.deck << "`. Verdict: **" << (all_pass ? "PASS" : "FAIL")
+  // validation/cases/<case> or validation/regression/<case>
+  std::filesystem::path case_path = std::filesystem::path(vc.dir).lexically_normal();
+  if (!case_path.has_filename()) case_path = case_path.parent_path();  // a trailing '/'
+  const std::string kind = case_path.parent_path().filename().string();
+  md << "Deck `validation/" << (kind.empty() ? std::string("cases") : kind) << "/" << vc.name << "/" << vc.deck << "`. Verdict: **" << (all_pass ? "PASS" : "FAIL")
      << "**\n\n";
   md << "| check | computed | reference | difference | tolerance | result | reference source |\n";
   md << "|---|---|---|---|---|---|---|\n";
