@@ -3,6 +3,8 @@
 # and edited there override the defaults; the command line overrides both.
 # usage: check_makefile_local.sh <source dir> <scratch dir>
 set -eu
+# A `make test JOBS=2` that runs this passes JOBS=2 down through MAKEFLAGS: the makes below must not see it.
+unset MAKEFLAGS MFLAGS MAKELEVEL
 src=$1
 work=$2
 rm -rf "$work"
