@@ -3,8 +3,9 @@
 # and edited there override the defaults; the command line overrides both.
 # usage: check_makefile_local.sh <source dir> <scratch dir>
 set -eu
-# A `make test JOBS=2` that runs this passes JOBS=2 down through MAKEFLAGS: the makes below must not see it.
-unset MAKEFLAGS MFLAGS MAKELEVEL
+# A `make test JOBS=2` that runs this passes JOBS=2 down (MAKEFLAGS, and make exports a
+# command-line variable to the environment): the makes below must see neither.
+unset MAKEFLAGS MFLAGS MAKELEVEL CXX CC BUILD_TYPE CXXFLAGS_EXTRA BUILD_DIR JOBS PREFIX DECK OUT_DIR
 src=$1
 work=$2
 rm -rf "$work"

@@ -67,7 +67,8 @@ TEST(BoxSection, PlyAngleAnnotationsAndElasticAxis) {
   BoxSectionData no_angle = box();
   no_angle.lambda_deg.reset();
   int symbol = 0;
-  for (const auto& t : box_section(no_angle).panels[0].texts) symbol += t.text == "\\Lambda";
+  const plot::Figure plain = box_section(no_angle);  // a named figure: a range-for over a temporary's member dangles
+  for (const auto& t : plain.panels[0].texts) symbol += t.text == "\\Lambda";
   EXPECT_EQ(symbol, 2);
 }
 

@@ -44,7 +44,8 @@ TEST(FanDiagram, BasisCurvesLabelledAndMapped) {
 TEST(FanDiagram, SelectAllDrawsEveryCurve) {
   FigureOptions o;
   o.all_modes = true;
-  const auto c = curves(fan_diagram(test::fixture_results(), o));
+  const plot::Figure f = fan_diagram(test::fixture_results(), o);  // curves point into it
+  const auto c = curves(f);
   ASSERT_EQ(c.size(), 4u);
   EXPECT_EQ(c[3]->label, "2nd flap");
 }
