@@ -97,6 +97,7 @@ endif()
 
 # Unit tests live beside the code they test (*_test.cpp), labelled `unit`.
 file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/ad/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/deck/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp

@@ -5,6 +5,8 @@
 // scalar part). (doc/theory/airfoil-tables.md)
 #include <ceres/jet.h>
 
+#include "ad/scalar_part.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
@@ -32,15 +34,6 @@ struct AirfoilCoefficientsT {
   // The double twin converts to AirfoilCoefficients.
   operator AirfoilCoefficients() const requires std::is_same_v<T, double> { return {cl, cd, cm}; }
 };
-
-// The scalar part (for choosing interpolation segments; never for the result itself).
-inline double value_of(double x) {
-  return x;
-}
-template <typename T, int N>
-double value_of(const ceres::Jet<T, N>& x) {
-  return value_of(x.a);
-}
 
 class AirfoilTable {
  public:
@@ -97,7 +90,7 @@ T AirfoilTable::interpolate(const Block& b, const T& alpha, const T& mach, bool 
   // Angle: periodic (already wrapped by the caller; rounding may leave it a hair outside the
   // grid, which the end segment extends linearly) or clamped.
   const std::vector<double>& ag = b.alpha_rad;
-  const double a = value_of(alpha);
+  const double a = ad::scalar_part(alpha);
   T t;
   std::size_t i;
   if (!periodic && a < ag.front()) {
@@ -115,7 +108,7 @@ T AirfoilTable::interpolate(const Block& b, const T& alpha, const T& mach, bool 
   // Mach: clamped; a single Mach number means no Mach dependence.
   const std::vector<double>& mg = b.mach;
   if (mg.size() == 1) return one_t * b.at(i, 0) + t * b.at(i + 1, 0);
-  const double m = value_of(mach);
+  const double m = ad::scalar_part(mach);
   T s;
   std::size_t j;
   if (m < mg.front()) {
@@ -135,8 +128,8 @@ T AirfoilTable::interpolate(const Block& b, const T& alpha, const T& mach, bool 
 
 template <typename T>
 AirfoilCoefficientsT<T> AirfoilTable::coefficients(const T& alpha, const T& mach) const {
-  const double a = value_of(alpha);
-  if (!std::isfinite(a) || !std::isfinite(value_of(mach))) {
+  const double a = ad::scalar_part(alpha);
+  if (!std::isfinite(a) || !std::isfinite(ad::scalar_part(mach))) {
     const T nan(std::numeric_limits<double>::quiet_NaN());
     return {nan, nan, nan};
   }

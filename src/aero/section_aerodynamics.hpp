@@ -63,7 +63,7 @@ struct AirfoilModel {
 template <typename T>
 AirfoilCoefficientsT<T> linear_coefficients(const model::LinearAirfoil& a, const T& alpha) {
   constexpr double pi = 3.14159265358979323846;
-  const double av = value_of(alpha);
+  const double av = ad::scalar_part(alpha);
   T ae = alpha;
   if (av > 0.5 * pi) ae = alpha - pi;
   else if (av < -0.5 * pi) ae = alpha + pi;
@@ -75,21 +75,23 @@ struct PointVelocity {
   Vec3<T> w, w_rate;  // relative air velocity and its time derivative
 };
 
-// W and dW/dt at the chord point eta ahead of the elastic axis.
+// W and dW/dt at the chord point eta ahead of the elastic axis. The azimuth carries no
+// derivative directions; the inflow at the moving point, lambda(r(t), psi(t)), takes its
+// rate from a first-order dual in time.
 template <typename T>
 PointVelocity<T> relative_air_velocity(const inertia::DeformedSection<T>& d, double eta, const FreeStream& fs,
-                                       const inertia::TimeJet<T>& psi) {
-  using J = inertia::TimeJet<T>;
-  using std::cos;
-  using std::sin;
-  Vec3<J> r = inertia::add(d.r0, inertia::scale(J(eta), d.t2));
-  const J cp = cos(psi), sp = sin(psi);
-  const J lambda = fs.inflow.at(r[0], cp, sp);
-  // (mu_x, mu_y, -lambda) in the non-rotating frame -> rotating frame H.
-  const Vec3<J> air{fs.mu_x * cp + fs.mu_y * sp, -fs.mu_x * sp + fs.mu_y * cp, -lambda};
+                                       const ad::TimeJet<T>& psi) {
+  const double ps = ad::scalar_part(psi), cp = std::cos(ps), sp = std::sin(ps);
+  const Vec3<ad::TimeJet<T>> r = inertia::add(d.r0, inertia::scale(eta, d.t2));
   const Vec3<T> p = inertia::value(r), v = inertia::rate(r), a = inertia::acceleration(r);
+  using D1 = ad::Dual<T, 1>;
+  D1 r1(p[0]), c1{T(cp)}, s1{T(sp)};
+  r1.v[0] = v[0], c1.v[0] = T(-sp), s1.v[0] = T(cp);
+  const D1 lambda = fs.inflow.at(r1, c1, s1);
+  // (mu_x, mu_y, -lambda) in the non-rotating frame -> rotating frame H, and its rate.
+  const Vec3<T> air0{T(fs.mu_x * cp + fs.mu_y * sp), T(-fs.mu_x * sp + fs.mu_y * cp), -lambda.a};
+  const Vec3<T> air1{T(-fs.mu_x * sp + fs.mu_y * cp), T(-fs.mu_x * cp - fs.mu_y * sp), -lambda.v[0]};
   PointVelocity<T> out;
-  const Vec3<T> air0 = inertia::value(air), air1 = inertia::rate(air);
   out.w = inertia::sub(air0, inertia::add(v, inertia::spin(p)));
   out.w_rate = inertia::sub(air1, inertia::add(a, inertia::spin(v)));
   return out;
@@ -100,7 +102,7 @@ PointVelocity<T> relative_air_velocity(const inertia::DeformedSection<T>& d, dou
 template <typename T>
 inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s, const AirfoilModel& af,
                                                    double air_density, const inertia::DeformedSection<T>& d,
-                                                   const FreeStream& fs, const inertia::TimeJet<T>& psi) {
+                                                   const FreeStream& fs, const ad::TimeJet<T>& psi) {
   using inertia::add;
   using inertia::cross;
   using inertia::dot;

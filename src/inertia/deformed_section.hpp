@@ -14,14 +14,20 @@
 // The local variables z = (v, v', w, w', phi, u) and theta_G are TimeJets, so
 // r0, t2, t3 come with their time derivatives; the partial derivatives
 // dr0/dz and dt_i/dz (the virtual displacements of the principle of virtual
-// work) come from a second, first-order evaluation.
+// work) come from a second, first-order evaluation of the triad.
 #include <array>
 #include <cmath>
+#include <type_traits>
 
-#include "inertia/time_jet.hpp"
+#include "ad/compose.hpp"
+#include "ad/gradient.hpp"
+#include "ad/scalar_part.hpp"
+#include "ad/time_jet.hpp"
 #include "structure/coordinate_transformation.hpp"
 
 namespace imra::inertia {
+
+using ad::TimeJet;
 
 enum LocalVariable { kV = 0, kVx = 1, kW = 2, kWx = 3, kPhi = 4, kU = 5 };
 inline constexpr int kLocalVariables = 6;
@@ -108,6 +114,12 @@ std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S&
   return t;
 }
 
+// The triad depends on three local numbers only, c = (v', w', theta_G + phi). For a scalar T
+// that carries derivatives (ad::Gradient over the local variables), the triad and its time
+// derivatives are therefore evaluated in doubles with their partial derivatives in (c, c', c'')
+// (nine numbers), and the virtual displacements dt/dc_k with theirs in c, and T's derivatives
+// follow by the chain rule (ad::compose): far cheaper than pushing the wide scalar through the
+// square roots, sines and 3 x 3 products (doc/theory/inertia-operator.md, "Derivatives").
 // x: radial station of the undeformed elastic axis (from the rotation axis);
 // z: the local variables as TimeJets; theta_G: pitch + built-in twist (TimeJet).
 template <typename T>
@@ -118,8 +130,6 @@ DeformedSection<T> deformed_section(const BladeFrame& f, double x, const std::ar
   const J along = J(x - f.root_offset) + z[kU];
   s.r0 = f.to_hub(along, z[kV], z[kW]);
   s.r0[0] += J(f.root_offset);
-  const auto t = deformed_triad<J>(f, z[kVx], z[kWx], theta_G + z[kPhi]);
-  s.t1 = t[0], s.t2 = t[1], s.t3 = t[2];
 
   // Virtual displacements: r0 is linear in (u, v, w) with the blade triad;
   // the triad depends on (v', w', phi) only.
@@ -131,15 +141,46 @@ DeformedSection<T> deformed_section(const BladeFrame& f, double x, const std::ar
     s.dr0[kV][i] = T(f.ey[i]);
     s.dr0[kW][i] = T(f.ez[i]);
   }
-  using D = structure::Dual<T, 3>;
-  const auto td = deformed_triad<D>(f, D::variable(value(z[kVx]), 0), D::variable(value(z[kWx]), 1),
-                                    D::variable(value(theta_G) + value(z[kPhi]), 2));
   constexpr int slot[3] = {kVx, kWx, kPhi};
-  for (int c = 0; c < 3; ++c)
-    for (int i = 0; i < 3; ++i) {
-      s.dt2[slot[c]][i] = td[1][i].v[c];
-      s.dt3[slot[c]][i] = td[2][i].v[c];
-    }
+  const J th = theta_G + z[kPhi];
+  if constexpr (std::is_same_v<T, double>) {
+    const auto t = deformed_triad<J>(f, z[kVx], z[kWx], th);
+    s.t1 = t[0], s.t2 = t[1], s.t3 = t[2];
+    using D = ad::Dual<double, 3>;
+    const auto td = deformed_triad<D>(f, D::variable(value(z[kVx]), 0), D::variable(value(z[kWx]), 1),
+                                      D::variable(value(th), 2));
+    for (int c = 0; c < 3; ++c)
+      for (int i = 0; i < 3; ++i) {
+        s.dt2[slot[c]][i] = td[1][i].v[c];
+        s.dt3[slot[c]][i] = td[2][i].v[c];
+      }
+  } else {
+    // c, c', c'' as T, and the triad in doubles with its partials in them.
+    const T c[9] = {value(z[kVx]), value(z[kWx]), value(th), rate(z[kVx]), rate(z[kWx]), rate(th),
+                    acceleration(z[kVx]), acceleration(z[kWx]), acceleration(th)};
+    using G9 = ad::Gradient<9>;
+    using J9 = TimeJet<G9>;
+    J9 cj[3];
+    for (int k = 0; k < 3; ++k)
+      cj[k] = ad::time_jet<G9>(G9::variable(ad::scalar_part(c[k]), k), G9::variable(ad::scalar_part(c[3 + k]), 3 + k),
+                               G9::variable(ad::scalar_part(c[6 + k]), 6 + k));
+    const auto t = deformed_triad<J9>(f, cj[0], cj[1], cj[2]);
+    Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        (*out[i])[j] = ad::time_jet<T>(ad::compose(value(t[i][j]), c), ad::compose(rate(t[i][j]), c),
+                                       ad::compose(acceleration(t[i][j]), c));
+    using G3 = ad::Gradient<3>;
+    using D = ad::Dual<G3, 3>;
+    D cd[3];
+    for (int k = 0; k < 3; ++k) cd[k] = D::variable(G3::variable(ad::scalar_part(c[k]), k), k);
+    const auto td = deformed_triad<D>(f, cd[0], cd[1], cd[2]);
+    for (int k = 0; k < 3; ++k)
+      for (int i = 0; i < 3; ++i) {
+        s.dt2[slot[k]][i] = ad::compose(td[1][i].v[k], c);
+        s.dt3[slot[k]][i] = ad::compose(td[2][i].v[k], c);
+      }
+  }
   return s;
 }
 

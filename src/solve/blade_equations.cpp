@@ -1,20 +1,19 @@
 #include "solve/blade_equations.hpp"
 
-#include <ceres/jet.h>
-
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
 
 #include "fem/displacement_field.hpp"
+#include "ad/gradient.hpp"
+#include "ad/time_jet.hpp"
 #include "fem/gauss_quadrature.hpp"
 #include "inertia/deformed_section.hpp"
 
 namespace imra::solve {
 
 namespace {
-constexpr int kChunk = 8;  // AD directions per pass
-using ChunkJet = ceres::Jet<double, kChunk>;
 constexpr int kLoadGaussPoints = 6;
 
 // The stations where the integrands have kinks: element ends, property stations,
@@ -30,6 +29,57 @@ std::vector<double> load_cuts(const model::RotorModel& r, const fem::BladeMesh& 
   return out;
 }
 }  // namespace
+
+class BladeEquations::StructuralOperators {
+ public:
+  StructuralOperators(const model::RotorModel& rotor, int n_elements, const model::StructuralOptions& options)
+      : rotor_(rotor), n_elements_(n_elements), options_(options) {
+    free_.push_back(make());
+  }
+  // An operator for the caller alone, returned to the pool when the lease ends.
+  class Lease {
+   public:
+    Lease(StructuralOperators& pool, std::unique_ptr<structure::BladeStructuralOperator> op)
+        : pool_(pool), op_(std::move(op)) {}
+    ~Lease() { pool_.give_back(std::move(op_)); }
+    Lease(const Lease&) = delete;
+    Lease& operator=(const Lease&) = delete;
+    structure::BladeStructuralOperator* operator->() const { return op_.get(); }
+
+   private:
+    StructuralOperators& pool_;
+    std::unique_ptr<structure::BladeStructuralOperator> op_;
+  };
+  Lease lease() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (!free_.empty()) {
+        auto op = std::move(free_.back());
+        free_.pop_back();
+        return Lease(*this, std::move(op));
+      }
+    }
+    return Lease(*this, make());
+  }
+  int size() {
+    const Lease op = lease();
+    return op->size();
+  }
+
+ private:
+  std::unique_ptr<structure::BladeStructuralOperator> make() const {
+    return std::make_unique<structure::BladeStructuralOperator>(rotor_, n_elements_, options_, 0.0);
+  }
+  void give_back(std::unique_ptr<structure::BladeStructuralOperator> op) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    free_.push_back(std::move(op));
+  }
+  model::RotorModel rotor_;
+  int n_elements_;
+  model::StructuralOptions options_;
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<structure::BladeStructuralOperator>> free_;
+};
 
 BladeEquations::~BladeEquations() = default;
 
@@ -134,85 +184,169 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
     points_.push_back(std::move(p));
   }
 
-  structure_ = std::make_unique<structure::BladeStructuralOperator>(rotor, n_elements, structure, 0.0);
+  structure_ = std::make_unique<StructuralOperators>(rotor, n_elements, structure);
   if (structure_->size() != phi_free_.rows())
     throw std::logic_error("structural operator and modal solution have different free dofs");
 }
 
-template <typename T>
-void BladeEquations::generalized_loads(const T* y, const T* yd, const T* ydd, double psi, const FlightState& f, T* Q,
-                                       T* hub) const {
-  using J = inertia::TimeJet<T>;
-  using std::cos;
-  using std::sin;
-  const J psi_j = inertia::time_jet<T>(T(psi), T(1.0), T(0.0));
+// ---- the inertia and aerodynamic loads (doc/theory/blade-equations.md, "Linearization by local derivatives") ----
+
+// The local variables z = (v, v', w, w', phi, u) at a load point with their rates and
+// accelerations, from the modal coordinates: z_k = F_k y (k < 5) and the foreshortening
+// u = -1/2 y^T G y, u' = -y'^T G y, u'' = -(y'^T G y' + y''^T G y). Also G y, G y', G y''.
+void BladeEquations::local_state(const LoadPoint& p, const double* y, const double* yd, const double* ydd,
+                                 LocalState& s) const {
+  for (int k = 0; k < 5; ++k) {
+    double a = 0.0, b = 0.0, c = 0.0;
+    for (int m = 0; m < n_; ++m) {
+      const double f = p.fields(k, m);
+      if (f == 0.0) continue;
+      a += f * y[m];
+      b += f * yd[m];
+      c += f * ydd[m];
+    }
+    s.z[k] = a, s.zd[k] = b, s.zdd[k] = c;
+  }
+  s.Gy.resize(n_), s.Gyd.resize(n_), s.Gydd.resize(n_);
+  double u = 0.0, ud = 0.0, udd = 0.0;
+  for (int m = 0; m < n_; ++m) {
+    double g = 0.0, gd = 0.0, gdd = 0.0;
+    for (int l = 0; l < n_; ++l) {
+      const double G = p.foreshortening(m, l);
+      g += G * y[l];
+      gd += G * yd[l];
+      gdd += G * ydd[l];
+    }
+    s.Gy[m] = g, s.Gyd[m] = gd, s.Gydd[m] = gdd;
+    u += y[m] * g;
+    ud += yd[m] * g;
+    udd += yd[m] * gd + ydd[m] * g;
+  }
+  s.z[inertia::kU] = -0.5 * u, s.zd[inertia::kU] = -ud, s.zdd[inertia::kU] = -udd;
+}
+
+// The section loads of one load point per unit length: the generalized forces of the six local
+// variables, then the hub force and moment (out[0..5], out[6..8], out[9..11]), for z given as
+// time jets of the scalar S (double, or ad::Gradient over the local directions).
+template <typename S>
+void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
+                                 double psi, const FlightState& f, S* out) const {
+  using J = ad::TimeJet<S>;
+  const J psi_j = ad::time_jet<S>(S(psi), S(1.0), S(0.0));
   const PitchControls& c = f.controls;
-  const J theta = J(c.theta0) + c.theta1c * cos(psi_j) + c.theta1s * sin(psi_j);
-  for (int m = 0; m < n_; ++m) Q[m] = T(0.0);
-  for (int i = 0; i < 6; ++i) hub[i] = T(0.0);
-  std::vector<T> Gy(static_cast<size_t>(n_)), Gyd(static_cast<size_t>(n_));
-  std::array<J, inertia::kLocalVariables> z;
+  // theta(psi) = theta0 + theta1c cos psi + theta1s sin psi with its rates, in doubles.
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  const double th = c.theta0 + c.theta1c * cp + c.theta1s * sp, thd = -c.theta1c * sp + c.theta1s * cp,
+               thdd = -c.theta1c * cp - c.theta1s * sp;
+  const J thetaG = ad::time_jet<S>(S(th + p.twist), S(thd), S(thdd));
+  const inertia::DeformedSection<S> d = inertia::deformed_section(frame_, p.x, z, thetaG);
+  inertia::SectionLoads<S> L = inertia::section_inertia_loads(p.inertia, d);
+  if (aerodynamics_ && p.aerodynamic) {
+    const inertia::SectionLoads<S> A =
+        aero::section_aerodynamic_loads(p.aero, airfoil_, rotor_.air_density, d, f.stream, psi_j);
+    for (int k = 0; k < inertia::kLocalVariables; ++k) L.generalized[k] += A.generalized[k];
+    for (int i = 0; i < 3; ++i) L.force[i] += A.force[i], L.moment[i] += A.moment[i];
+  }
+  for (int k = 0; k < inertia::kLocalVariables; ++k) out[k] = L.generalized[k];
+  for (int i = 0; i < 3; ++i) out[6 + i] = L.force[i], out[9 + i] = L.moment[i];
+}
+
+// Q = sum_p w_p P_p^T g_p with P_p = [F_p; -(G_p y)^T] (Eq. 47's projection on the modes), and the hub
+// loads sum_p w_p (f_p, m_p).
+void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
+                                       const Eigen::VectorXd& ydd, double psi, const FlightState& f,
+                                       Eigen::VectorXd& Q, double* hub) const {
+  Q = Eigen::VectorXd::Zero(n_);
+  for (int i = 0; i < 6; ++i) hub[i] = 0.0;
+  LocalState s;
+  std::array<ad::TimeJet<double>, inertia::kLocalVariables> z;
+  double out[kPointOutputs];
   for (const LoadPoint& p : points_) {
-    for (int k = 0; k < 5; ++k) {
-      T a(0.0), b(0.0), cc(0.0);
-      for (int m = 0; m < n_; ++m) {
-        const double s = p.fields(k, m);
-        if (s == 0.0) continue;
-        a += s * y[m];
-        b += s * yd[m];
-        cc += s * ydd[m];
-      }
-      z[static_cast<size_t>(k)] = inertia::time_jet<T>(a, b, cc);
-    }
-    // Foreshortening u = -1/2 y^T G y and its rates.
-    T u(0.0), ud(0.0), udd(0.0);
+    local_state(p, y.data(), yd.data(), ydd.data(), s);
+    for (int k = 0; k < inertia::kLocalVariables; ++k) z[k] = ad::time_jet<double>(s.z[k], s.zd[k], s.zdd[k]);
+    point_loads<double>(p, z, psi, f, out);
     for (int m = 0; m < n_; ++m) {
-      T s(0.0), sd(0.0);
-      for (int l = 0; l < n_; ++l) {
-        s += p.foreshortening(m, l) * y[l];
-        sd += p.foreshortening(m, l) * yd[l];
-      }
-      Gy[static_cast<size_t>(m)] = s;
-      Gyd[static_cast<size_t>(m)] = sd;
-      u += y[m] * s;
-      ud += yd[m] * s;
-      udd += yd[m] * sd + ydd[m] * s;
-    }
-    z[inertia::kU] = inertia::time_jet<T>(-0.5 * u, -ud, -udd);
-    const J thetaG = theta + p.twist;
-    const inertia::DeformedSection<T> d = inertia::deformed_section(frame_, p.x, z, thetaG);
-    inertia::SectionLoads<T> L = inertia::section_inertia_loads(p.inertia, d);
-    if (aerodynamics_ && p.aerodynamic) {
-      const inertia::SectionLoads<T> A =
-          aero::section_aerodynamic_loads(p.aero, airfoil_, rotor_.air_density, d, f.stream, psi_j);
-      for (int k = 0; k < inertia::kLocalVariables; ++k) L.generalized[k] += A.generalized[k];
-      for (int i = 0; i < 3; ++i) L.force[i] += A.force[i], L.moment[i] += A.moment[i];
-    }
-    for (int m = 0; m < n_; ++m) {
-      T s = -L.generalized[inertia::kU] * Gy[static_cast<size_t>(m)];
+      double q = -out[inertia::kU] * s.Gy[m];
       for (int k = 0; k < 5; ++k)
-        if (p.fields(k, m) != 0.0) s += p.fields(k, m) * L.generalized[k];
-      Q[m] += p.weight * s;
+        if (p.fields(k, m) != 0.0) q += p.fields(k, m) * out[k];
+      Q[m] += p.weight * q;
     }
-    for (int i = 0; i < 3; ++i) {
-      hub[i] += p.weight * L.force[i];
-      hub[3 + i] += p.weight * L.moment[i];
+    for (int i = 0; i < 6; ++i) hub[i] += p.weight * out[6 + i];
+  }
+}
+
+// The loads and their derivatives with respect to the last `Blocks` of the blocks (y, y', y'')
+// (3: all, 1: y'' only), by the chain rule through the local variables: at each point the
+// section loads are differentiated in the 6 Blocks local directions (z, z', z'' of the same
+// blocks) by one ad::Gradient pass, then dL/dY = dL/dzeta dzeta/dY with dzeta/dY from the
+// modal fields and the foreshortening (doc/theory/blade-equations.md, "Linearization by local
+// derivatives"). dQ and dH have Blocks n columns.
+template <int Blocks>
+void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
+                                       const Eigen::VectorXd& ydd, double psi, const FlightState& f,
+                                       Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
+                                       Eigen::MatrixXd* dH) const {
+  constexpr int first = 3 - Blocks, kDirs = 6 * Blocks;
+  using Grad = ad::Gradient<kDirs>;
+  const int n = n_;
+  Q = Eigen::VectorXd::Zero(n);
+  dQ = Eigen::MatrixXd::Zero(n, Blocks * n);
+  if (dH) *dH = Eigen::MatrixXd::Zero(6, Blocks * n);
+  for (int i = 0; i < 6; ++i) hub[i] = 0.0;
+  LocalState s;
+  std::array<ad::TimeJet<Grad>, inertia::kLocalVariables> z;
+  Grad out[kPointOutputs];
+  Eigen::Matrix<double, kPointOutputs, kDirs> D;  // d(section loads) / d(local directions)
+  Eigen::MatrixXd dL(kPointOutputs, Blocks * n);  // d(section loads) / d(modal blocks)
+  Eigen::Matrix<double, kPointOutputs, 1> L;
+  for (const LoadPoint& p : points_) {
+    local_state(p, y.data(), yd.data(), ydd.data(), s);
+    for (int k = 0; k < inertia::kLocalVariables; ++k) {
+      const double v[3] = {s.z[k], s.zd[k], s.zdd[k]};
+      Grad g[3];
+      for (int b = 0; b < 3; ++b) g[b] = b >= first ? Grad::variable(v[b], 6 * (b - first) + k) : Grad(v[b]);
+      z[k] = ad::time_jet<Grad>(g[0], g[1], g[2]);
     }
+    point_loads<Grad>(p, z, psi, f, out);
+    for (int r = 0; r < kPointOutputs; ++r) {
+      L[r] = out[r].a;
+      for (int c = 0; c < kDirs; ++c) D(r, c) = out[r].v[c];
+    }
+    // dzeta/dY. z_k = F_k Y_B in its own block B (k < 5); the foreshortening rows:
+    //   du = -Gy.dy,  du' = -Gy'.dy - Gy.dy',  du'' = -Gy''.dy - 2 Gy'.dy' - Gy.dy''.
+    for (int B = first; B < 3; ++B) {
+      auto col = dL.middleCols((B - first) * n, n);
+      col.noalias() = D.template middleCols<5>(6 * (B - first)) * p.fields;
+      for (int b = B; b < 3; ++b) {
+        const Eigen::VectorXd& g = b == B ? s.Gy : b - B == 2 ? s.Gydd : s.Gyd;
+        const double c = (b == 2 && B == 1) ? -2.0 : -1.0;
+        col.noalias() += (c * D.col(6 * (b - first) + inertia::kU)) * g.transpose();
+      }
+    }
+    // Projection on the modes: Q += w (F^T g_(0..4) - g_u G y), and its derivative, which has the
+    // extra term -g_u G in the y block.
+    const double w = p.weight;
+    Q.noalias() += w * (p.fields.transpose() * L.head<5>() - L[inertia::kU] * s.Gy);
+    dQ.noalias() += w * (p.fields.transpose() * dL.topRows(5) - s.Gy * dL.row(inertia::kU));
+    if (first == 0) dQ.leftCols(n).noalias() -= (w * L[inertia::kU]) * p.foreshortening;
+    for (int i = 0; i < 6; ++i) hub[i] += w * L[6 + i];
+    if (dH) dH->noalias() += w * dL.bottomRows(6);
   }
 }
 
 void BladeEquations::structural(const Eigen::VectorXd& y, double psi, const FlightState& f, Eigen::VectorXd& F,
                                 Eigen::MatrixXd* K) const {
   const PitchControls& c = f.controls;
-  structure_->set_pitch(c.theta0 + c.theta1c * std::cos(psi) + c.theta1s * std::sin(psi));
+  const StructuralOperators::Lease op = structure_->lease();
+  op->set_pitch(c.theta0 + c.theta1c * std::cos(psi) + c.theta1s * std::sin(psi));
   const Eigen::VectorXd q = phi_free_ * y;
   if (K) {
     Eigen::VectorXd Ff;
-    const Eigen::MatrixXd Kf = structure_->jacobian(q, &Ff);
+    const Eigen::MatrixXd Kf = op->jacobian(q, &Ff);
     F = phi_free_.transpose() * Ff;
     *K = phi_free_.transpose() * Kf * phi_free_;
   } else {
-    F = phi_free_.transpose() * structure_->loads(q);
+    F = phi_free_.transpose() * op->loads(q);
   }
 }
 
@@ -221,44 +355,12 @@ BladeEvaluation BladeEquations::evaluate(const Eigen::VectorXd& y, const Eigen::
   BladeEvaluation e;
   Eigen::VectorXd Q(n_), FS;
   double hub[6];
-  generalized_loads<double>(y.data(), yd.data(), ydd.data(), psi, f, Q.data(), hub);
+  generalized_loads(y, yd, ydd, psi, f, Q, hub);
   structural(y, psi, f, FS, nullptr);
   e.residual = FS + damping_ * yd - Q;
   e.hub.force = {hub[0], hub[1], hub[2]};
   e.hub.moment = {hub[3], hub[4], hub[5]};
   return e;
-}
-
-// AD of the inertia and aerodynamic loads in directions [d_begin, d_end) of the
-// stacked (y, y', y''), kChunk directions per pass: dQ (and dH) column d - d_begin.
-void BladeEquations::jet_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
-                                     double psi, const FlightState& f, int d_begin, int d_end, Eigen::VectorXd& Q,
-                                     double* hub, Eigen::MatrixXd& dQ, Eigen::MatrixXd* dH) const {
-  const int n = n_;
-  std::vector<ChunkJet> yj(static_cast<size_t>(n)), ydj(yj), yddj(yj), Qj(yj), hj(6);
-  for (int d0 = d_begin; d0 < d_end; d0 += kChunk) {
-    for (int m = 0; m < n; ++m) {
-      yj[m] = ChunkJet(y[m]);
-      ydj[m] = ChunkJet(yd[m]);
-      yddj[m] = ChunkJet(ydd[m]);
-    }
-    const int d1 = std::min(d_end, d0 + kChunk);
-    for (int d = d0; d < d1; ++d) {
-      const int m = d % n, which = d / n;
-      auto& v = which == 0 ? yj : which == 1 ? ydj : yddj;
-      v[static_cast<size_t>(m)].v[d - d0] = 1.0;
-    }
-    generalized_loads<ChunkJet>(yj.data(), ydj.data(), yddj.data(), psi, f, Qj.data(), hj.data());
-    for (int d = d0; d < d1; ++d) {
-      for (int m = 0; m < n; ++m) dQ(m, d - d_begin) = Qj[static_cast<size_t>(m)].v[d - d0];
-      if (dH)
-        for (int i = 0; i < 6; ++i) (*dH)(i, d - d_begin) = hj[static_cast<size_t>(i)].v[d - d0];
-    }
-    if (d0 == d_begin) {
-      for (int m = 0; m < n; ++m) Q[m] = Qj[static_cast<size_t>(m)].a;
-      for (int i = 0; i < 6; ++i) hub[i] = hj[static_cast<size_t>(i)].a;
-    }
-  }
 }
 
 BladeLinearization BladeEquations::linearize(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
@@ -268,9 +370,9 @@ BladeLinearization BladeEquations::linearize(const Eigen::VectorXd& y, const Eig
   Eigen::MatrixXd dQ(n, dirs), dH(6, dirs);
   double hub[6];
   if (!fd_) {
-    jet_derivatives(y, yd, ydd, psi, f, 0, dirs, Q, hub, dQ, &dH);
+    local_derivatives<3>(y, yd, ydd, psi, f, Q, hub, dQ, &dH);
   } else {
-    generalized_loads<double>(y.data(), yd.data(), ydd.data(), psi, f, Q.data(), hub);
+    generalized_loads(y, yd, ydd, psi, f, Q, hub);
     Eigen::VectorXd x(dirs);
     x << y, yd, ydd;
     for (int d = 0; d < dirs; ++d) {
@@ -280,8 +382,8 @@ BladeLinearization BladeEquations::linearize(const Eigen::VectorXd& y, const Eig
       Eigen::VectorXd xp = x, xm = x;
       xp[d] += h;
       xm[d] -= h;
-      generalized_loads<double>(xp.data(), xp.data() + n, xp.data() + 2 * n, psi, f, Qp.data(), hp);
-      generalized_loads<double>(xm.data(), xm.data() + n, xm.data() + 2 * n, psi, f, Qm.data(), hm);
+      generalized_loads(xp.head(n), xp.segment(n, n), xp.tail(n), psi, f, Qp, hp);
+      generalized_loads(xm.head(n), xm.segment(n, n), xm.tail(n), psi, f, Qm, hm);
       dQ.col(d) = (Qp - Qm) / (2 * h);
       for (int i = 0; i < 6; ++i) dH(i, d) = (hp[i] - hm[i]) / (2 * h);
     }
@@ -306,7 +408,7 @@ Eigen::MatrixXd BladeEquations::mass_matrix(const Eigen::VectorXd& y, const Eige
   Eigen::VectorXd Q(n);
   Eigen::MatrixXd dQ(n, n);
   double hub[6];
-  jet_derivatives(y, yd, Eigen::VectorXd::Zero(n), psi, f, 2 * n, 3 * n, Q, hub, dQ, nullptr);
+  local_derivatives<1>(y, yd, Eigen::VectorXd::Zero(n), psi, f, Q, hub, dQ, nullptr);
   const Eigen::MatrixXd M = -dQ;
   if (R0) {
     Eigen::VectorXd FS;
@@ -387,10 +489,5 @@ Eigen::Vector3d BladeEquations::tip_deflection(const Eigen::VectorXd& y) const {
   const fem::FieldValues f = deflection_at(y, mesh_.nodes().back());
   return {f[fem::kFieldV], f[fem::kFieldW], f[fem::kFieldPhi]};
 }
-
-template void BladeEquations::generalized_loads<double>(const double*, const double*, const double*, double,
-                                                         const FlightState&, double*, double*) const;
-template void BladeEquations::generalized_loads<ChunkJet>(const ChunkJet*, const ChunkJet*, const ChunkJet*, double,
-                                                           const FlightState&, ChunkJet*, ChunkJet*) const;
 
 }  // namespace imra::solve

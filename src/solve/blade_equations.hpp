@@ -10,7 +10,7 @@
 // quadrature; C the modal structural damping (DAMP card) and the root dampers.
 // R is linear in y'' (the inertia and apparent-mass loads are), so
 //   M(y) y'' = -R(y, y', 0),  M = dR/dy''.
-// Derivatives by automatic differentiation (ceres::Jet, in chunks) or, for the
+// Derivatives by automatic differentiation (local ad::Gradient passes and the chain rule) or, for the
 // paper's finite-difference results, central differences (STRUCT JACOBIAN FD).
 // Also returns the loads the blade puts on the hub (for trim).
 //
@@ -25,6 +25,7 @@
 #include <memory>
 #include <vector>
 
+#include "ad/time_jet.hpp"
 #include "aero/airfoil_table.hpp"
 #include "aero/section_aerodynamics.hpp"
 #include "fem/displacement_field.hpp"
@@ -147,12 +148,23 @@ class BladeEquations {
     bool aerodynamic = true;                          // false for concentrated masses
   };
 
-  template <typename T>
-  void generalized_loads(const T* y, const T* yd, const T* ydd, double psi, const FlightState& f, T* Q,
-                         T* hub) const;
-  void jet_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd, double psi,
-                       const FlightState& f, int d_begin, int d_end, Eigen::VectorXd& Q, double* hub,
-                       Eigen::MatrixXd& dQ, Eigen::MatrixXd* dH) const;
+  // The local variables of a load point: z = (v, v', w, w', phi, u) with rates and
+  // accelerations, and G y, G y', G y'' (the foreshortening's gradients).
+  struct LocalState {
+    double z[6], zd[6], zdd[6];
+    Eigen::VectorXd Gy, Gyd, Gydd;
+  };
+  static constexpr int kPointOutputs = 12;  // 6 generalized forces, hub force, hub moment
+  void local_state(const LoadPoint& p, const double* y, const double* yd, const double* ydd, LocalState& s) const;
+  template <typename S>
+  void point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z, double psi,
+                   const FlightState& f, S* out) const;
+  void generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                         double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub) const;
+  template <int Blocks>
+  void local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                         double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
+                         Eigen::MatrixXd* dH) const;
   void structural(const Eigen::VectorXd& y, double psi, const FlightState& f, Eigen::VectorXd& F,
                   Eigen::MatrixXd* K) const;
 
@@ -170,7 +182,11 @@ class BladeEquations {
   bool aerodynamics_ = true;
   bool fd_ = false;
   double fd_step_ = 0.0;
-  mutable std::unique_ptr<structure::BladeStructuralOperator> structure_;
+  // Structural operators, one per concurrent caller: set_pitch changes an operator, so each
+  // call leases one of its own (every copy is built from the same data: results do not depend
+  // on which one a call gets, nor on the number of threads).
+  class StructuralOperators;
+  std::unique_ptr<StructuralOperators> structure_;
 };
 
 }  // namespace imra::solve

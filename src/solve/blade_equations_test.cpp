@@ -220,6 +220,23 @@ TEST(BladeEquations, AutomaticJacobiansMatchCentralDifferencesInForwardFlight) {
   EXPECT_LT((L.K - K).norm(), 1e-6 * K.norm());
   EXPECT_LT((L.C - C).norm(), 1e-6 * (1 + C.norm()));
   EXPECT_LT((L.M - M).norm(), 1e-6 * M.norm());
+  // The hub loads' Jacobian (trim): central differences of the hub force and moment.
+  auto hub = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& c) {
+    const BladeEvaluation e = eq.evaluate(a, b, c, psi, f);
+    Eigen::VectorXd v(6);
+    v << e.hub.force, e.hub.moment;
+    return v;
+  };
+  Eigen::MatrixXd H(6, 3 * n);
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd d = Eigen::VectorXd::Unit(n, j) * h;
+    H.col(j) = (hub(y + d, yd, ydd) - hub(y - d, yd, ydd)) / (2 * h);
+    H.col(n + j) = (hub(y, yd + d, ydd) - hub(y, yd - d, ydd)) / (2 * h);
+    H.col(2 * n + j) = (hub(y, yd, ydd + d) - hub(y, yd, ydd - d)) / (2 * h);
+  }
+  EXPECT_GT(H.norm(), 1e-3);
+  EXPECT_LT((L.hub_jacobian - H).norm(), 1e-6 * H.norm()) << L.hub_jacobian << "\n\n" << H;
+  EXPECT_LT((hub(y, yd, ydd).head(3) - L.hub.force).norm(), 1e-14);
   // R is linear in y'': R(y'') - R(0) = M y''.
   const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
   const Eigen::VectorXd r0 = eq.evaluate(y, yd, z, psi, f).residual;

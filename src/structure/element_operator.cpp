@@ -34,8 +34,8 @@ namespace {
 // variables are constants with zero derivatives.
 template <int W>
 void structured_points(const ElementGeometry& g, const double* q, double* F, double* K) {
-  using D1 = Dual<double, W>;
-  using D2 = Dual<D1, W>;
+  using D1 = ad::Dual<double, W>;
+  using D2 = ad::Dual<D1, W>;
   using J5 = ceres::Jet<double, 5>;
   constexpr int n = kElementDofs, m = W;
   for (const OperatorPoint& p : g.points) {

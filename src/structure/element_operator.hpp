@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "model/structural_options.hpp"
-#include "structure/dual_number.hpp"
+#include "ad/dual_number.hpp"
 #include "structure/explicit_operator_generated.hpp"
 #include "structure/generalized_strains.hpp"
 #include "structure/section_model.hpp"
@@ -119,7 +119,7 @@ void explicit_force_jacobian(const OperatorPoint& p, const LocalKinematics<doubl
 inline constexpr int kBendingVars = kUx;  // 9
 template <typename T, int W>
 void fully_implicit_forces_w(const OperatorPoint& p, const LocalKinematics<T>& e, LocalKinematics<T>& f) {
-  using D = Dual<T, W>;
+  using D = ad::Dual<T, W>;
   LocalKinematics<D> ed;
   for (int k = 0; k < kLocalVars; ++k) ed[k] = k < W ? D::variable(e[k], k) : D(e[k]);
   const GeneralizedStrains<D> gd = exact_generalized_strains(ed, p.pitch, p.extensible);

@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "structure/scalar_part.hpp"
+#include "ad/scalar_part.hpp"
 #include "structure/section_geometry.hpp"
 
 namespace imra::structure {
@@ -80,7 +80,7 @@ T polygon_moment(const std::vector<T>& y, const std::vector<T>& z, int p, int q)
     sum = sum + D * inner;
   }
   const double c = detail::factorial(p) * detail::factorial(q) / detail::factorial(p + q + 2);
-  return (scalar_part(area2) < 0.0 ? -c : c) * sum;
+  return (ad::scalar_part(area2) < 0.0 ? -c : c) * sum;
 }
 
 double moment(const RectanglePatch& r, int p, int q);

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "structure/composite_lamina.hpp"
-#include "structure/scalar_part.hpp"
+#include "ad/scalar_part.hpp"
 
 namespace imra::structure {
 
@@ -111,7 +111,7 @@ class TabulatedShearLaw {
 
   template <typename T>
   T operator()(const T& gamma) const {
-    const double g = scalar_part(gamma);
+    const double g = ad::scalar_part(gamma);
     if (g < 0.0) return -evaluate_positive(-gamma, -g);
     return evaluate_positive(gamma, g);
   }

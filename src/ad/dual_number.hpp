@@ -1,14 +1,17 @@
 #pragma once
 // A small forward-mode dual number Dual<T, N> = value + N first derivatives,
-// constructible from double and nestable inside a ceres::Jet (T = Jet): the
-// fully implicit operator uses it for the exact derivatives of the generalised
-// strains with respect to the local kinematic variables (the transformation of
-// Eqs. 28-39), while the outer Jet differentiates the whole operator.
+// constructible from double and nestable (T = Dual, ceres::Jet, ad::Gradient).
+// Kept beside ceres::Jet because Jet's constructor from a double is explicit, so
+// nested Jets cannot be built from literals; Dual's is implicit, like a literal.
+// The fully implicit structural operator uses Dual<Dual<double, 9>, 9> for the
+// exact first and second derivatives of the generalised strains with respect to
+// the local kinematic variables (Eqs. 28-39, doc/theory/structural-operator.md);
+// the inertia operator's time derivatives are a Dual<Dual<T, 1>, 1> (ad/time_jet.hpp).
 #include <Eigen/Core>
 #include <array>
 #include <cmath>
 
-namespace imra::structure {
+namespace imra::ad {
 
 template <typename T, int N>
 struct Dual {
@@ -101,12 +104,12 @@ Dual<T, N> cos(const Dual<T, N>& x) {
   return chain(x, T(cos(x.a)), T(-sin(x.a)));
 }
 
-}  // namespace imra::structure
+}  // namespace imra::ad
 
 namespace Eigen {
 template <typename T, int N>
-struct NumTraits<imra::structure::Dual<T, N>> : NumTraits<double> {
-  using Real = imra::structure::Dual<T, N>;
+struct NumTraits<imra::ad::Dual<T, N>> : NumTraits<double> {
+  using Real = imra::ad::Dual<T, N>;
   using NonInteger = Real;
   using Nested = Real;
   using Literal = Real;

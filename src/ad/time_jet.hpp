@@ -8,12 +8,12 @@
 // The inertia and aerodynamic operators use it to get velocities and
 // accelerations of any point of the deformed blade from q, qdot, qddot without
 // writing them by hand.
-#include "structure/dual_number.hpp"
+#include "ad/dual_number.hpp"
 
-namespace imra::inertia {
+namespace imra::ad {
 
 template <typename T>
-using TimeJet = structure::Dual<structure::Dual<T, 1>, 1>;
+using TimeJet = Dual<Dual<T, 1>, 1>;
 
 template <typename T>
 TimeJet<T> time_jet(const T& value, const T& rate, const T& acceleration) {
@@ -37,4 +37,4 @@ const T& acceleration(const TimeJet<T>& z) {
   return z.v[0].v[0];
 }
 
-}  // namespace imra::inertia
+}  // namespace imra::ad
