@@ -52,7 +52,10 @@ inline Eigen::VectorXd harmonics_of(const Eigen::VectorXd& samples, int harmonic
 }
 
 // Trigonometric interpolant of N uniform samples of a periodic matrix: exact at
-// the samples, spectrally accurate between them for smooth A(psi).
+// the samples, spectrally accurate between them for smooth A(psi). Rows that are the
+// same at every sample (the [0 I] rows of a state matrix, the zero row of an augmented
+// system) are constant and kept as they are; only the other rows are interpolated
+// (doc/theory/periodic-response.md, "Interpolating the state matrices").
 class PeriodicInterpolant {
  public:
   PeriodicInterpolant() = default;
@@ -61,32 +64,48 @@ class PeriodicInterpolant {
     harmonics_ = n / 2;
     rows_ = static_cast<int>(samples.front().rows());
     cols_ = static_cast<int>(samples.front().cols());
-    cos_.assign(static_cast<size_t>(harmonics_ + 1), Eigen::MatrixXd::Zero(rows_, cols_));
+    constant_ = samples.front();
+    for (int r = 0; r < rows_; ++r) {
+      bool same = true;
+      for (int j = 1; j < n && same; ++j) same = (samples[static_cast<size_t>(j)].row(r).array() == constant_.row(r).array()).all();
+      if (!same) varying_.push_back(r);
+    }
+    const int rv = static_cast<int>(varying_.size());
+    cos_.assign(static_cast<size_t>(harmonics_ + 1), Eigen::MatrixXd::Zero(rv, cols_));
     sin_ = cos_;
+    Eigen::MatrixXd rows(rv, cols_);
     for (int j = 0; j < n; ++j) {
+      for (int k = 0; k < rv; ++k) rows.row(k) = samples[static_cast<size_t>(j)].row(varying_[static_cast<size_t>(k)]);
       const double psi = kTwoPi * j / n;
-      cos_[0] += samples[static_cast<size_t>(j)] / n;
+      cos_[0] += rows / n;
       for (int h = 1; h <= harmonics_; ++h) {
         const double w = (2 * h == n) ? 1.0 / n : 2.0 / n;
-        cos_[static_cast<size_t>(h)] += (w * std::cos(h * psi)) * samples[static_cast<size_t>(j)];
-        sin_[static_cast<size_t>(h)] += (w * std::sin(h * psi)) * samples[static_cast<size_t>(j)];
+        cos_[static_cast<size_t>(h)] += (w * std::cos(h * psi)) * rows;
+        sin_[static_cast<size_t>(h)] += (w * std::sin(h * psi)) * rows;
       }
     }
   }
   void evaluate(double psi, Eigen::MatrixXd& out) const {
-    out = cos_[0];
+    thread_local Eigen::MatrixXd sum;
+    sum = cos_[0];
     const double c1 = std::cos(psi), s1 = std::sin(psi);
     double c = 1.0, s = 0.0;
     for (int h = 1; h <= harmonics_; ++h) {
       const double cn = c * c1 - s * s1, sn = s * c1 + c * s1;
       c = cn, s = sn;
-      out += c * cos_[static_cast<size_t>(h)] + s * sin_[static_cast<size_t>(h)];
+      sum += c * cos_[static_cast<size_t>(h)] + s * sin_[static_cast<size_t>(h)];
     }
+    out = constant_;
+    for (size_t k = 0; k < varying_.size(); ++k) out.row(varying_[k]) = sum.row(static_cast<Eigen::Index>(k));
   }
   int harmonics() const { return harmonics_; }
+  // The rows that vary with psi (the others are constant_).
+  const std::vector<int>& varying_rows() const { return varying_; }
 
  private:
   int harmonics_ = 0, rows_ = 0, cols_ = 0;
+  Eigen::MatrixXd constant_;
+  std::vector<int> varying_;
   std::vector<Eigen::MatrixXd> cos_, sin_;
 };
 

@@ -1,3 +1,4 @@
+#include "solve/fourier.hpp"
 #include "solve/transition_matrix.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +19,30 @@ PeriodicMatrix oscillator(double w) {
     A << 0.0, 1.0, -w * w, 0.0;
   };
 }
+// A row equal at every sample stays exactly that row; a row sampled from a trigonometric
+// polynomial below the Nyquist limit is reproduced between the samples to round-off.
+TEST(PeriodicInterpolant, KeepsConstantRowsAndInterpolatesTheOthers) {
+  const int N = 24;
+  std::vector<Eigen::MatrixXd> samples;
+  auto exact = [](double p) {
+    Eigen::MatrixXd A(3, 2);
+    A << 0.1, 1.0, 1.0 + 0.3 * std::cos(2 * p), -0.2 * std::sin(5 * p) + 0.05 * std::cos(p), 0.0, 0.0;
+    return A;
+  };
+  for (int j = 0; j < N; ++j) samples.push_back(exact(2 * std::numbers::pi * j / N));
+  const PeriodicInterpolant I(samples);
+  ASSERT_EQ(I.varying_rows(), std::vector<int>{1});
+  Eigen::MatrixXd out;
+  for (double p : {0.0, 0.37, 1.9, 4.4}) {
+    I.evaluate(p, out);
+    EXPECT_EQ(out(0, 0), 0.1);
+    EXPECT_EQ(out(0, 1), 1.0);
+    EXPECT_EQ(out(2, 0), 0.0);
+    EXPECT_NEAR(out(1, 0), exact(p)(1, 0), 1e-14);
+    EXPECT_NEAR(out(1, 1), exact(p)(1, 1), 1e-14);
+  }
+}
+
 }  // namespace
 
 // The closed form at every requested azimuth.
