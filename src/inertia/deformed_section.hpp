@@ -114,6 +114,15 @@ std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S&
   return t;
 }
 
+// True when none of the first m scalars carries a nonzero derivative.
+template <int N>
+bool carries_no_derivatives(const ad::Gradient<N>* x, int m) {
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < N; ++i)
+      if (x[j].v[i] != 0.0) return false;
+  return true;
+}
+
 // The triad depends on three local numbers only, c = (v', w', theta_G + phi). For a scalar T
 // that carries derivatives (ad::Gradient over the local variables), the triad and its time
 // derivatives are therefore evaluated in doubles with their partial derivatives in (c, c', c'')
@@ -158,6 +167,32 @@ DeformedSection<T> deformed_section(const BladeFrame& f, double x, const std::ar
     // c, c', c'' as T, and the triad in doubles with its partials in them.
     const T c[9] = {value(z[kVx]), value(z[kWx]), value(th), rate(z[kVx]), rate(z[kWx]), rate(th),
                     acceleration(z[kVx]), acceleration(z[kWx]), acceleration(th)};
+    if (carries_no_derivatives(c, 6)) {
+      // Only c'' carries derivatives (the mass matrix, d/dy''): the triad and its rate do not
+      // depend on it, its acceleration linearly (t'' = ... + dt/dc_k c_k''), and the virtual
+      // displacements not at all: differentiate in the three c'' only.
+      using G3 = ad::Gradient<3>;
+      using J3 = TimeJet<G3>;
+      J3 cj[3];
+      for (int k = 0; k < 3; ++k)
+        cj[k] = ad::time_jet<G3>(G3(ad::scalar_part(c[k])), G3(ad::scalar_part(c[3 + k])),
+                                 G3::variable(ad::scalar_part(c[6 + k]), k));
+      const auto t = deformed_triad<J3>(f, cj[0], cj[1], cj[2]);
+      Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+          (*out[i])[j] = ad::time_jet<T>(T(value(t[i][j]).a), T(rate(t[i][j]).a),
+                                         ad::compose(acceleration(t[i][j]), c + 6));
+      using D = ad::Dual<double, 3>;
+      const auto td = deformed_triad<D>(f, D::variable(ad::scalar_part(c[0]), 0), D::variable(ad::scalar_part(c[1]), 1),
+                                        D::variable(ad::scalar_part(c[2]), 2));
+      for (int k = 0; k < 3; ++k)
+        for (int i = 0; i < 3; ++i) {
+          s.dt2[slot[k]][i] = T(td[1][i].v[k]);
+          s.dt3[slot[k]][i] = T(td[2][i].v[k]);
+        }
+      return s;
+    }
     using G9 = ad::Gradient<9>;
     using J9 = TimeJet<G9>;
     J9 cj[3];
