@@ -1,0 +1,133 @@
+// Growth with the number of modes (issue "Speed and scale", goal 2): the building blocks of a
+// periodic response and its Floquet exponents on a 20-element blade, for bases of 6 to 17
+// rotating modes, on the fully implicit path. Doc: doc/benchmarks.md, "Growth with the number
+// of modes".
+//
+// The case: the baseline blade (model::baseline_rotor, Lock number 5.5), 20 elements, prescribed
+// controls theta0 = 8 deg, theta1c = 1 deg, theta1s = -3 deg, mu = 0.3, uniform inflow
+// lambda = 0.02, at rest (y = 0): no trim and no response solve, so that only the per-azimuth
+// and per-column work is timed, whose growth with n decides the cost of a converged basis.
+//   BM_Linearization/<n>       one BladeEquations::linearize (R, K, C, M, hub Jacobian)
+//   BM_StateMatrices72/<n>     72 linearizations and A = [0 I; -M^-1 K  -M^-1 C]
+//   BM_TransitionMatrix/<n>    Phi(2 pi) of the interpolated A (2n CVODE columns, 2 threads, rtol 1e-11)
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "fem/rotating_modes.hpp"
+#include "model/analysis_case.hpp"
+#include "model/structural_options.hpp"
+#include "model/uniform_rotor.hpp"
+#include "solve/blade_equations.hpp"
+#include "solve/fourier.hpp"
+#include "solve/transition_matrix.hpp"
+
+namespace imra {
+namespace {
+
+constexpr int kElements = 20;
+constexpr int kAzimuths = 72;
+
+// (lag, flap, torsion) per basis size.
+model::ModeSelection selection(int n) {
+  model::ModeSelection s;
+  switch (n) {
+    case 6: s.n_lag = 2, s.n_flap = 3, s.n_torsion = 1; break;
+    case 9: s.n_lag = 3, s.n_flap = 4, s.n_torsion = 2; break;
+    case 12: s.n_lag = 4, s.n_flap = 5, s.n_torsion = 3; break;
+    default: s.n_lag = 5, s.n_flap = 7, s.n_torsion = 5; break;  // 17
+  }
+  return s;
+}
+
+struct Setup {
+  std::unique_ptr<solve::BladeEquations> eq;
+  solve::FlightState flight;
+  std::vector<Eigen::MatrixXd> A;
+  explicit Setup(int n) {
+    model::RotorModel r = model::baseline_rotor();
+    r.air_density = 5.5 / 3.0 / (2 * M_PI * 0.055);
+    const fem::ModalSolution modes = fem::rotating_modes(r, kElements, 0.0);
+    const std::vector<int> basis = fem::select_modal_basis(modes, selection(n));
+    model::StructuralOptions so;
+    so.path = model::StructuralPath::FullyImplicit;
+    so.jacobian = model::JacobianMethod::Automatic;
+    eq = std::make_unique<solve::BladeEquations>(r, modes, basis, kElements, so, solve::AeroOptions{});
+    const double deg = M_PI / 180;
+    flight.controls = {8 * deg, 1 * deg, -3 * deg};
+    flight.stream.mu_x = 0.3;
+    flight.stream.inflow.lambda_induced = 0.02;
+  }
+};
+
+Setup& setup(int n) {
+  static std::map<int, std::unique_ptr<Setup>> cache;
+  auto& s = cache[n];
+  if (!s) s = std::make_unique<Setup>(n);
+  return *s;
+}
+
+std::vector<Eigen::MatrixXd> state_matrices(const Setup& s) {
+  const int n = s.eq->size();
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::MatrixXd> A;
+  for (int j = 0; j < kAzimuths; ++j) {
+    const solve::BladeLinearization L = s.eq->linearize(z, z, z, 2 * M_PI * j / kAzimuths, s.flight);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(L.M);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
+    a.topRightCorner(n, n).setIdentity();
+    a.bottomLeftCorner(n, n) = -lu.solve(L.K);
+    a.bottomRightCorner(n, n) = -lu.solve(L.C);
+    A.push_back(a);
+  }
+  return A;
+}
+
+void bm_linearization(benchmark::State& state) {
+  Setup& s = setup(static_cast<int>(state.range(0)));
+  const Eigen::VectorXd z = Eigen::VectorXd::Zero(s.eq->size());
+  for (auto _ : state) {
+    solve::BladeLinearization L = s.eq->linearize(z, z, z, 0.7, s.flight);
+    benchmark::DoNotOptimize(L.K.data());
+  }
+  state.counters["modes"] = s.eq->size();
+}
+
+void bm_state_matrices(benchmark::State& state) {
+  Setup& s = setup(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    std::vector<Eigen::MatrixXd> A = state_matrices(s);
+    benchmark::DoNotOptimize(A.data());
+  }
+  state.counters["modes"] = s.eq->size();
+}
+
+void bm_transition(benchmark::State& state) {
+  Setup& s = setup(static_cast<int>(state.range(0)));
+  if (s.A.empty()) s.A = state_matrices(s);
+  const solve::PeriodicInterpolant interp(s.A);
+  solve::OdeOptions o;
+  o.relative_tolerance = 1e-11;
+  long steps = 0;
+  for (auto _ : state) {
+    const solve::TransitionHistory h = solve::transition_history(
+        [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o, 2);
+    steps = h.steps;
+    benchmark::DoNotOptimize(h.phi.data());
+  }
+  state.counters["modes"] = s.eq->size();
+  state.counters["cvode_steps"] = static_cast<double>(steps);
+}
+
+}  // namespace
+}  // namespace imra
+
+BENCHMARK(imra::bm_linearization)->Name("BM_Linearization")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond);
+BENCHMARK(imra::bm_state_matrices)->Name("BM_StateMatrices72")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(imra::bm_transition)->Name("BM_TransitionMatrix")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)
+    ->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK_MAIN();
