@@ -30,11 +30,25 @@ void ElementStructuralOperator::jet_jacobian(const ElementGeometry& g, const dou
 }
 
 namespace {
-// W: the width of the duals (9 inextensional, 12 extensible); the other local
+// The local variables in which the exact strains are nonlinear (doc/theory/structural-operator.md,
+// "Structured exact Jacobian"): v', v'', w', w'', phi (and, for the extensible blade, u', u'').
+// The strains are linear in each of the others (the third derivatives, phi', phi'') and contain
+// no product of two of them, so the second derivatives among those vanish and the inner dual
+// carries only the nonlinear ones. Index into the inner dual, -1 for the linear ones.
+constexpr int kNonlinearIndex[kLocalVars] = {0, 1, -1, 2, 3, -1, 4, -1, -1, 5, 6, -1};
+template <int W>
+constexpr int nonlinear_count() {
+  int c = 0;
+  for (int k = 0; k < W; ++k) c += kNonlinearIndex[k] >= 0;
+  return c;
+}
+
+// W: the width of the outer duals (9 inextensional, 12 extensible); the other local
 // variables are constants with zero derivatives.
 template <int W>
 void structured_points(const ElementGeometry& g, const double* q, double* F, double* K) {
-  using D1 = ad::Dual<double, W>;
+  constexpr int NL = nonlinear_count<W>();
+  using D1 = ad::Dual<double, NL>;
   using D2 = ad::Dual<D1, W>;
   using J5 = ceres::Jet<double, 5>;
   constexpr int n = kElementDofs, m = W;
@@ -46,7 +60,7 @@ void structured_points(const ElementGeometry& g, const double* q, double* F, dou
       for (int i = 0; i < n; ++i) s += p.B[k][i] * q[i];
       e[k] = s;
       if (k < W) {
-        D2 d(D1::variable(s, k));
+        D2 d(kNonlinearIndex[k] >= 0 ? D1::variable(s, kNonlinearIndex[k]) : D1(s));
         d.v[static_cast<size_t>(k)] = D1(1.0);
         ed[k] = d;
       } else {
@@ -59,7 +73,13 @@ void structured_points(const ElementGeometry& g, const double* q, double* F, dou
     for (int j = 0; j < 5; ++j)
       for (int k = 0; k < m; ++k) {
         dg[j][k] = gs[j]->v[static_cast<size_t>(k)].a;
-        for (int l = 0; l < m; ++l) d2g[j][k][l] = gs[j]->v[static_cast<size_t>(k)].v[static_cast<size_t>(l)];
+        for (int l = 0; l < m; ++l) {
+          // d2g/de_k de_l from the inner dual of whichever index is nonlinear (symmetry), else 0.
+          const int il = kNonlinearIndex[l], ik = kNonlinearIndex[k];
+          d2g[j][k][l] = il >= 0   ? gs[j]->v[static_cast<size_t>(k)].v[static_cast<size_t>(il)]
+                         : ik >= 0 ? gs[j]->v[static_cast<size_t>(l)].v[static_cast<size_t>(ik)]
+                                   : 0.0;
+        }
       }
     const GeneralizedStrains<J5> gj{J5(gs[0]->a.a, 0), J5(gs[1]->a.a, 1), J5(gs[2]->a.a, 2), J5(gs[3]->a.a, 3),
                                     J5(gs[4]->a.a, 4)};
