@@ -37,6 +37,7 @@ add_library(imra_core
   solve/frequency_tuning.cpp
   solve/static_solution.cpp
   solve/floquet.cpp
+  solve/constant_coefficient.cpp
   solve/blade_equations.cpp
   solve/periodic_response.cpp
   solve/trim.cpp

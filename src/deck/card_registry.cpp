@@ -179,6 +179,15 @@ std::vector<CardSpec> declare() {
                "bending and quadratic torsion with a mid node (11 degrees of freedom).",
                CardKind::Data, false, 0, {integer("NELEM", "Number of elements.").def("10").ge(1).le(200)}});
 
+  r.push_back({"THREADS", "Threads used inside the case.",
+               "The azimuth loops of the linearizations and residuals (quasilinearization, the harmonic-balance "
+               "trim's collocation points and its Jacobian, Floquet's state matrices) and the transition matrix's "
+               "columns run on N threads. The environment variable IMRA_THREADS, when set, wins over this card "
+               "(the machine decides its cores; the deck stays portable). Without either: the hardware threads, "
+               "divided by the MPI ranks on the node in a distributed run. The results do not depend on N "
+               "(doc/parallel.md).",
+               CardKind::Data, false, 0, {integer("N", "Number of threads.").req().ge(1).le(256)}});
+
   r.push_back({"MODES", "Rotating coupled normal modes kept in the modal basis.",
                "Free vibration in vacuum at the given collective pitch. The basis keeps the lowest NLAG lag, "
                "NFLAP flap and NTORS torsion modes (classified by kinetic-energy fractions); the listing "

@@ -126,6 +126,11 @@ inline const ChoiceTable<model::SweepParameter>& sweep_parameter_choices() {
                                                      {"RHO", model::SweepParameter::Density}}};
   return t;
 }
+inline const ChoiceTable<model::StabilityRoute>& stability_route_choices() {
+  static const ChoiceTable<model::StabilityRoute> t{
+      "FLOQUET", "ROUTE", {{"AUTO", model::StabilityRoute::Automatic}, {"FLOQUET", model::StabilityRoute::Floquet}}};
+  return t;
+}
 
 // Card, field and the texts of every table (for the test against the registry).
 struct ChoiceTableTexts {
@@ -145,7 +150,8 @@ inline std::vector<ChoiceTableTexts> all_choice_tables() {
           texts_of(section_composite_choices()), texts_of(section_warping_choices()),
           texts_of(section_shear_table_choices()), texts_of(trim_kind_choices()),
           texts_of(trim_target_choices()),     texts_of(inflow_choices()),
-          texts_of(response_method_choices()), texts_of(sweep_parameter_choices())};
+          texts_of(response_method_choices()), texts_of(sweep_parameter_choices()),
+          texts_of(stability_route_choices())};
 }
 
 }  // namespace imra::deck

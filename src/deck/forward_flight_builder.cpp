@@ -94,6 +94,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
   if (const Card* f = deck.first("FLOQUET")) {
     ff.stability.requested = true;
     ff.stability.tolerance = f->real("TOL");
+    ff.stability.route = choose(*f, stability_route_choices());
   }
   if (const Card* a = deck.first("AIRFOIL")) {
     ff.aero.tip_loss = a->real("TIPLOSS");

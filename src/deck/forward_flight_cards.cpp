@@ -66,8 +66,16 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
   r.push_back({"FLOQUET", "Floquet stability of the periodic response.",
                "The blade equations linearized about the periodic response, the transition matrix over one "
                "revolution by CVODE at relative tolerance TOL, and the characteristic exponents eta = ln(Lambda) / "
-               "(2 pi) per rev, each identified with a mode of the basis (doc/theory/floquet.md).",
-               CardKind::Data, false, 0, {real("TOL", D::None, "CVODE relative tolerance.").def("1.0e-11").gt(0).le(1e-6)}});
+               "(2 pi) per rev, each identified with a mode of the basis (doc/theory/floquet.md). ROUTE AUTO: in an "
+               "axisymmetric condition (MU = 0, no cyclic pitch, no first-harmonic inflow) the linearized system "
+               "has constant coefficients and the exponents are the eigenvalues of its state matrix A, one "
+               "eigenproblem (checked: A at three azimuths must agree to round-off, else the transition matrix is "
+               "used and the listing says why; doc/theory/constant-coefficient-exponents.md). ROUTE FLOQUET: always "
+               "the transition matrix.",
+               CardKind::Data, false, 0,
+               {real("TOL", D::None, "CVODE relative tolerance.").def("1.0e-11").gt(0).le(1e-6),
+                choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
+                    .def("AUTO")}});
 
   r.push_back({"AIRFOIL", "Airfoil data, tip loss and apparent mass of the aerodynamic operator.",
                "FILE: a C81 table of cl, cd, cm against angle of attack and Mach number (doc/theory/airfoil-tables.md; "

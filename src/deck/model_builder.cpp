@@ -217,6 +217,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   }
 
   if (const Card* m = deck.first("MESH")) ac.n_elements = static_cast<int>(m->integer("NELEM"));
+  if (const Card* t = deck.first("THREADS")) ac.threads = static_cast<int>(t->integer("N"));
   if (const Card* m = deck.first("MODES")) {
     ac.modes.n_lag = static_cast<int>(m->integer("NLAG"));
     ac.modes.n_flap = static_cast<int>(m->integer("NFLAP"));

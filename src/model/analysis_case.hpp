@@ -50,6 +50,9 @@ struct AnalysisCase {
   std::string title;
   RotorModel rotor;
   int n_elements = 10;
+  // Threads inside the case: the THREADS card's N (0: not given); the run driver replaces
+  // it by the count it resolves (IMRA_THREADS, the card, the hardware; app/thread_count.hpp).
+  int threads = 0;
   ModeSelection modes;
   FanPlotRequest fan;
   std::vector<TuneTarget> tune;

@@ -44,9 +44,15 @@ struct ResponseSpec {
   int max_revolutions = 400;  // time integration
 };
 
+// AUTO: the eigenvalues of the constant state matrix in an axisymmetric condition
+// (doc/theory/constant-coefficient-exponents.md), else the transition matrix; FLOQUET:
+// always the transition matrix.
+enum class StabilityRoute { Automatic, Floquet };
+
 struct StabilitySpec {
   bool requested = false;
   double tolerance = 1e-11;   // CVODE relative tolerance of the transition matrix
+  StabilityRoute route = StabilityRoute::Automatic;
 };
 
 struct AeroSpec {

@@ -252,7 +252,11 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     heading(o, std::to_string(n++) + ". FLOQUET STABILITY (characteristic exponents eta = ln(Lambda)/(2 pi), per rev)");
     for (const auto& p : r.points) {
       if (!p.stability) continue;
-      o << "  point " << p.label << "   (" << p.stability->steps << " CVODE steps)\n";
+      if (p.stability->eigen_route())
+        o << "  point " << p.label << "   (" << p.stability->route << ": one eigenproblem, no transition matrix)\n";
+      else
+        o << "  point " << p.label << "   (" << p.stability->steps << " CVODE steps"
+          << (p.stability->route_note.empty() ? std::string() : "; " + p.stability->route_note) << ")\n";
       exponents_table(o, *p.stability);
     }
   }
@@ -391,6 +395,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
     j["response"] = resp;
     if (p->stability)
       j["stability"] = {{"converged", true},
+                        {"route", p->stability->route},
                         {"exponents", exponents_json(*p->stability)},
                         {"all", all_exponents_json(*p->stability)}};
   }

@@ -51,13 +51,14 @@ std::string response_history(const PeriodicResponse& r) {
 
 PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, const FlightState& f,
                             const PeriodicResponse& start, const model::ResponseSpec& rs,
-                            const Eigen::MatrixXd& hb_coefficients) {
+                            const Eigen::MatrixXd& hb_coefficients, const ParallelEquations& par) {
   switch (m) {
     case model::ResponseMethod::Quasilinearization: {
       QuasilinearizationOptions o;
       o.azimuths = rs.azimuths;
       o.tolerance = rs.tolerance;
       o.max_iterations = rs.max_iterations;
+      o.parallel = &par;
       return quasilinearization(eq, f, start, o);
     }
     case model::ResponseMethod::HarmonicBalance: {
@@ -65,6 +66,7 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
       o.harmonics = rs.harmonics;
       o.tolerance = rs.tolerance;
       o.max_iterations = rs.max_iterations;
+      o.parallel = &par;
       const TrimProblem fixed(f);
       TrimResult t = trim_harmonic_balance(eq, fixed, o, &hb_coefficients);
       PeriodicResponse r = resample(t.response, rs.azimuths);
@@ -172,6 +174,10 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     model::RotorModel point_rotor = rotor;
     point_rotor.air_density *= ps.density_ratio;
     const BladeEquations eq(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
+    // A copy of the equations per extra thread (solve/parallel_equations.hpp).
+    const ParallelEquations par(ac.threads > 0 ? ac.threads : hardware_threads(), [&] {
+      return std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
+    });
     if (out.mode_labels.empty()) {
       out.mode_labels = eq.mode_labels();
       out.mode_frequencies = eq.mode_frequencies();
@@ -186,6 +192,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     ho.harmonics = ff.response.harmonics;
     ho.tolerance = ts.tolerance;
     ho.max_iterations = ts.max_iterations;
+    ho.parallel = &par;
     try {
       fp.trim = trim_harmonic_balance(eq, tp, ho, warm_c.size() ? &warm_c : nullptr, warm_t.size() ? &warm_t : nullptr);
     } catch (const std::exception& e) {
@@ -211,7 +218,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       const model::ResponseSpec& rs = ff.response;
       PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
       for (int it = 0; it <= 8; ++it) {
-        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients);
+        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par);
         if (!fp.response.converged) break;
         fp.loads = rotor_loads(eq, fp.response, fp.flight);
         const Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
@@ -242,7 +249,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
           CrossCheck c;
           c.method = model::response_method_name(m);
           const PeriodicResponse other = run_method(m, eq, fp.flight, resample(fp.trim.response, rs.azimuths), rs,
-                                                    fp.trim.coefficients);
+                                                    fp.trim.coefficients, par);
           c.converged = other.converged;
           c.reference = fp.response.y.cwiseAbs().maxCoeff();
           if (other.converged) c.max_difference = (other.y - fp.response.y).cwiseAbs().maxCoeff();
@@ -262,7 +269,11 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
 
     if (ff.stability.requested) {
       try {
-        StabilityResult s = floquet_stability(eq, fp.flight, fp.response, ff.stability.tolerance);
+        StabilityOptions so;
+        so.relative_tolerance = ff.stability.tolerance;
+        so.route = ff.stability.route;
+        so.parallel = &par;
+        StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);
         if (!previous.empty()) s.modes = mode_exponents(s.all, eq.mode_labels(), &previous);
         previous = s.modes;
         fp.stability = std::move(s);

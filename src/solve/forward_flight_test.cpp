@@ -82,7 +82,10 @@ TEST(ForwardFlight, HoverExponentsAreTheConstantSystemEigenvalues) {
   const PeriodicResponse r = steady_response(eq, f);
   for (int j = 1; j < r.points(); ++j) EXPECT_LT((r.y.col(j) - r.y.col(0)).norm(), 1e-12);
   EXPECT_GT(r.y.norm(), 1e-3);  // coned and lagged: a nonlinear steady state
-  const StabilityResult s = floquet_stability(eq, f, r);
+  StabilityOptions so;
+  so.route = StabilityRoute::Floquet;  // the transition matrix, against eig(A) here
+  const StabilityResult s = floquet_stability(eq, f, r, so);
+  EXPECT_FALSE(s.eigen_route());
   const Eigen::MatrixXd A = state_matrices(eq, f, r).front();
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A).eigenvalues();
   ASSERT_EQ(s.modes.size(), b.basis.size());

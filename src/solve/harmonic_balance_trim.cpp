@@ -29,8 +29,8 @@ struct Evaluation {
 
 class CoupledProblem {
  public:
-  CoupledProblem(const BladeEquations& eq, const TrimProblem& trim, Layout lay)
-      : eq_(eq), trim_(trim), lay_(lay), psi_(uniform_azimuths(lay.N)) {
+  CoupledProblem(const BladeEquations& eq, const TrimProblem& trim, Layout lay, const ParallelEquations& par)
+      : eq_(eq), trim_(trim), lay_(lay), par_(par), psi_(uniform_azimuths(lay.N)) {
     for (int k = 0; k < lay.N; ++k) basis_.push_back(harmonic_basis(lay.H, psi_[static_cast<size_t>(k)]));
     tip_w_.resize(lay.n);
     for (int j = 0; j < lay.n; ++j) tip_w_[j] = eq.tip_deflection(Eigen::VectorXd::Unit(lay.n, j))[1];
@@ -123,38 +123,47 @@ class CoupledProblem {
       Jm.setZero();
       dloads_dc_ = Eigen::MatrixXd::Zero(6, L.nc());
     }
-    for (int k = 0; k < L.N; ++k) {
+    // The blade at each collocation azimuth, on the threads (one slot each); the sums in azimuth order.
+    std::vector<BladeLinearization> lin(static_cast<size_t>(L.N));
+    par_.for_each(L.N, eq_, [&](int k, const BladeEquations& e) {
       const HarmonicBasis& b = basis_[static_cast<size_t>(k)];
       const double psi = psi_[static_cast<size_t>(k)];
       const Eigen::VectorXd y = C * b.e.transpose(), yd = C * b.de.transpose(), ydd = C * b.dde.transpose();
       // The state x = (y, y') and its rate (y', y'') of the series at psi_k.
-      const Eigen::VectorXd x = eq_.state(y, yd), xdot = eq_.state(yd, ydd);
+      const Eigen::VectorXd x = e.state(y, yd), xdot = e.state(yd, ydd);
+      BladeLinearization& l = lin[static_cast<size_t>(k)];
+      if (J) {
+        l = e.linearize_state(x, xdot, psi, f).blade;
+      } else {
+        const BladeEvaluation v = e.evaluate_state(x, xdot, psi, f);
+        l.residual = v.residual;
+        l.hub = v.hub;
+      }
+    });
+    for (int k = 0; k < L.N; ++k) {
+      const HarmonicBasis& b = basis_[static_cast<size_t>(k)];
+      const double psi = psi_[static_cast<size_t>(k)];
       const Eigen::RowVectorXd w = weights(k);
       const double c = std::cos(psi), s = std::sin(psi);
       Eigen::Matrix<double, 6, 6> Rz = Eigen::Matrix<double, 6, 6>::Zero();
       Rz.block<3, 3>(0, 0) << c, -s, 0, s, c, 0, 0, 0, 1;
       Rz.block<3, 3>(3, 3) = Rz.block<3, 3>(0, 0);
-      Eigen::VectorXd R;
+      const BladeLinearization& l = lin[static_cast<size_t>(k)];
+      const Eigen::VectorXd& R = l.residual;
       Eigen::Matrix<double, 6, 1> hub;
+      hub << l.hub.force, l.hub.moment;
       if (J) {
-        const BladeLinearization lin = eq_.linearize_state(x, xdot, psi, f).blade;
-        R = lin.residual;
-        hub << lin.hub.force, lin.hub.moment;
         // d(R-hat)/dc: sum_k w_k^T (K e + C de + M dde)
         for (int j = 0; j < L.n; ++j)        // unknown mode
           for (int i = 0; i < L.m; ++i) {    // unknown harmonic
-            const Eigen::VectorXd col = lin.K.col(j) * b.e[i] + lin.C.col(j) * b.de[i] + lin.M.col(j) * b.dde[i];
+            const Eigen::VectorXd col = l.K.col(j) * b.e[i] + l.C.col(j) * b.de[i] + l.M.col(j) * b.dde[i];
             for (int jr = 0; jr < L.n; ++jr)
               for (int ir = 0; ir < L.m; ++ir) Jm(jr * L.m + ir, j * L.m + i) += w[ir] * col[jr];
             const Eigen::Matrix<double, 6, 1> dh =
-                lin.hub_jacobian.col(j) * b.e[i] + lin.hub_jacobian.col(L.n + j) * b.de[i] +
-                lin.hub_jacobian.col(2 * L.n + j) * b.dde[i];
+                l.hub_jacobian.col(j) * b.e[i] + l.hub_jacobian.col(L.n + j) * b.de[i] +
+                l.hub_jacobian.col(2 * L.n + j) * b.dde[i];
             dloads_dc_.col(j * L.m + i) += scale * Rz * dh;
           }
-      } else {
-        const BladeEvaluation e = eq_.evaluate_state(x, xdot, psi, f);
-        R = e.residual;
-        hub << e.hub.force, e.hub.moment;
       }
       ev.max_r = std::max(ev.max_r, R.cwiseAbs().maxCoeff());
       for (int jr = 0; jr < L.n; ++jr)
@@ -169,6 +178,7 @@ class CoupledProblem {
   const BladeEquations& eq_;
   const TrimProblem& trim_;
   Layout lay_;
+  const ParallelEquations& par_;
   std::vector<double> psi_;
   std::vector<HarmonicBasis> basis_;
   Eigen::VectorXd tip_w_;
@@ -212,7 +222,7 @@ TrimResult trim_harmonic_balance(const BladeEquations& eq, const TrimProblem& tr
   Layout lay{eq.size(), o.harmonics, 2 * o.harmonics + 1, o.azimuths > 0 ? o.azimuths : 4 * o.harmonics,
              trim.size()};
   if (lay.N <= 2 * lay.H) throw std::invalid_argument("harmonic balance needs more than 2H azimuths");
-  CoupledProblem problem(eq, trim, lay);
+  CoupledProblem problem(eq, trim, lay, o.parallel ? *o.parallel : serial_equations());
   std::vector<double> x(static_cast<size_t>(lay.size()), 0.0);
   if (start_c && start_c->rows() == lay.n)
     for (int j = 0; j < lay.n; ++j)

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "solve/blade_equations.hpp"
+#include "solve/parallel_equations.hpp"
 #include "solve/periodic_response.hpp"
 #include "solve/trim.hpp"
 
@@ -42,6 +43,8 @@ struct HarmonicBalanceOptions {
   int azimuths = 0;          // collocation points (0: 4 H)
   double tolerance = 1e-8;   // response and trim residuals
   int max_iterations = 60;
+  // Threads of the collocation loops (residuals, their Jacobian); null: one.
+  const ParallelEquations* parallel = nullptr;
 };
 
 // `start`: coefficients (n x (2H+1)) and trim variables to start from (a

@@ -6,10 +6,12 @@
 
 namespace imra::solve {
 
-std::vector<Eigen::MatrixXd> state_matrices(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r) {
-  std::vector<Eigen::MatrixXd> A;
-  for (int j = 0; j < r.points(); ++j)
-    A.push_back(eq.linearize_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f).A);
+std::vector<Eigen::MatrixXd> state_matrices(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
+                                            const ParallelEquations* parallel) {
+  std::vector<Eigen::MatrixXd> A(static_cast<size_t>(r.points()));
+  (parallel ? *parallel : serial_equations()).for_each(r.points(), eq, [&](int j, const BladeEquations& e) {
+    A[static_cast<size_t>(j)] = e.linearize_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f).A;
+  });
   return A;
 }
 
@@ -24,13 +26,17 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
   OdeOptions ode;
   ode.relative_tolerance = o.ode_tolerance;
   ode.absolute_tolerance = 1e-3 * o.ode_tolerance;
+  const ParallelEquations& par = o.parallel ? *o.parallel : serial_equations();
+  const int column_threads = o.parallel ? o.parallel->threads() : 2;
   for (int it = 1; it <= o.max_iterations; ++it) {
     // Converged? The residual alone (evaluate) is far cheaper than the 72 linearizations.
+    std::vector<double> res(static_cast<size_t>(N));
+    par.for_each(N, eq, [&](int j, const BladeEquations& e) {
+      res[static_cast<size_t>(j)] =
+          e.evaluate_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f).residual.cwiseAbs().maxCoeff();
+    });
     double max_r = 0.0;
-    for (int j = 0; j < N; ++j)
-      max_r = std::max(
-          max_r,
-          eq.evaluate_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f).residual.cwiseAbs().maxCoeff());
+    for (double v : res) max_r = std::max(max_r, v);
     if (max_r <= o.tolerance && it > 1) {
       r.history.push_back({it, max_r, 0.0, "converged"});
       r.converged = true;
@@ -38,13 +44,14 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
     }
     std::vector<Eigen::MatrixXd> A(static_cast<size_t>(N));
     std::vector<Eigen::VectorXd> b(static_cast<size_t>(N));
-    std::vector<StateLinearization> lin;
-    for (int j = 0; j < N; ++j) {
-      lin.push_back(eq.linearize_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f));
-      A[static_cast<size_t>(j)] = lin.back().A;
-      b[static_cast<size_t>(j)] = lin.back().b;
-    }
-    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode);
+    std::vector<StateLinearization> lin(static_cast<size_t>(N));
+    par.for_each(N, eq, [&](int j, const BladeEquations& e) {
+      const size_t k = static_cast<size_t>(j);
+      lin[k] = e.linearize_state(r.state(j), r.rate(j), r.psi[k], f);
+      A[k] = lin[k].A;
+      b[k] = lin[k].b;
+    });
+    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads);
     double dx = 0.0;
     for (int j = 0; j < N; ++j) {
       const Eigen::VectorXd& x = s.x[static_cast<size_t>(j)];

@@ -8,6 +8,7 @@
 // max |R| and max |dx| are below the tolerance; the history is kept.
 #include "model/forward_flight.hpp"
 #include "solve/blade_equations.hpp"
+#include "solve/parallel_equations.hpp"
 #include "solve/periodic_response.hpp"
 
 namespace imra::solve {
@@ -17,6 +18,9 @@ struct QuasilinearizationOptions {
   double tolerance = 1e-8;
   int max_iterations = 30;
   double ode_tolerance = 1e-10;
+  // Threads of the azimuth loops and of the transition-matrix columns (null: one thread for
+  // the loops, two for the columns, as before).
+  const ParallelEquations* parallel = nullptr;
 };
 
 // From `start` (any grid: resampled to the options' azimuths). The returned
@@ -27,6 +31,6 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
 // The linearized system x' = A(psi) x, x = (y, y'), at the azimuths of a response:
 //   A = [0 I; -M^-1 K  -M^-1 C]
 std::vector<Eigen::MatrixXd> state_matrices(const BladeEquations& eq, const FlightState& f,
-                                            const PeriodicResponse& r);
+                                            const PeriodicResponse& r, const ParallelEquations* parallel = nullptr);
 
 }  // namespace imra::solve

@@ -5,6 +5,7 @@
 #include <complex>
 #include <limits>
 
+#include "solve/constant_coefficient.hpp"
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 
@@ -109,22 +110,45 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
 }
 
 StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
-                                  double rtol) {
-  const std::vector<Eigen::MatrixXd> A = state_matrices(eq, f, r);
+                                  const StabilityOptions& o) {
+  StabilityResult s;
+  s.labels = eq.mode_labels();
+  if (o.route == StabilityRoute::Automatic) {
+    // doc/theory/constant-coefficient-exponents.md: time invariant, so eta = eig(A).
+    s.route_note = axisymmetry_violation(f);
+    if (s.route_note.empty()) {
+      const ConstantSystem c = constant_state_matrix(eq, f, r, kCheckAzimuths, o.parallel);
+      if (c.constant) {
+        s.route = "eigenvalues of the constant A (axisymmetric condition)";
+        s.all = identify_all_exponents(constant_system_exponents(c.A), c.A, eq.mode_frequencies());
+        s.modes = mode_exponents(s.all, eq.mode_labels());
+        return s;
+      }
+      s.route_note = c.reason;
+    }
+    s.route_note = "not axisymmetric: " + s.route_note;
+  }
+  const std::vector<Eigen::MatrixXd> A = state_matrices(eq, f, r, o.parallel);
   const PeriodicInterpolant interp(A);
-  TransitionOptions o;
-  o.relative_tolerance = rtol;
-  o.absolute_tolerance = 1e-2 * rtol;
+  TransitionOptions to;
+  to.relative_tolerance = o.relative_tolerance;
+  to.absolute_tolerance = 1e-2 * o.relative_tolerance;
+  to.threads = o.parallel ? o.parallel->threads() : 2;
   const TransitionMatrix T = transition_matrix([&interp](double psi, Eigen::MatrixXd& M) { interp.evaluate(psi, M); },
-                                               eq.state_size(), o);
+                                               eq.state_size(), to);
   Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(A.front().rows(), A.front().cols());
   for (const auto& a : A) A0 += a / static_cast<double>(A.size());
-  StabilityResult s;
   s.steps = T.steps;
-  s.labels = eq.mode_labels();
   s.all = identify_all_exponents(characteristic_exponents(T.phi), A0, eq.mode_frequencies());
   s.modes = mode_exponents(s.all, eq.mode_labels());
   return s;
+}
+
+StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
+                                  double rtol) {
+  StabilityOptions o;
+  o.relative_tolerance = rtol;
+  return floquet_stability(eq, f, r, o);
 }
 
 }  // namespace imra::solve

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "model/forward_flight.hpp"
 #include "solve/blade_equations.hpp"
 #include "solve/exponent_labels.hpp"
 #include "solve/floquet.hpp"
+#include "solve/parallel_equations.hpp"
 #include "solve/periodic_response.hpp"
 
 namespace imra::solve {
@@ -43,8 +45,30 @@ struct StabilityResult {
   std::vector<IdentifiedExponent> all;            // every exponent (2n), both members of each pair
   std::vector<std::string> labels;                // the basis' mode labels (of the participations)
   long steps = 0;
+  // How the exponents were found: "eigenvalues of the constant A" (an axisymmetric
+  // condition, solve/constant_coefficient.hpp) or "Floquet transition matrix"; and why
+  // the constant-coefficient route was not taken ("" when it was, or was not asked).
+  std::string route = "Floquet transition matrix";
+  std::string route_note;
+  bool eigen_route() const { return route != "Floquet transition matrix"; }
 };
 
+// AUTO: the eigenvalues of the constant state matrix where the condition is axisymmetric
+// and A is constant to round-off, the transition matrix otherwise; FLOQUET: always the
+// transition matrix (FLOQUET card, ROUTE).
+using model::StabilityRoute;
+
+struct StabilityOptions {
+  double relative_tolerance = 1e-11;  // CVODE, transition matrix
+  StabilityRoute route = StabilityRoute::Automatic;
+  // Threads of the linearizations and of the transition-matrix columns (null: one thread
+  // for the linearizations, two for the columns).
+  const ParallelEquations* parallel = nullptr;
+};
+
+StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
+                                  const StabilityOptions& options);
+// The same, route AUTO, 2 threads.
 StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
                                   double relative_tolerance = 1e-11);
 
