@@ -13,6 +13,8 @@ endif()
 set(IMRA_BENCHMARKS
   imra_bench_structure       # structural_operator_bench.cpp
   imra_bench_forward_flight  # forward_flight_bench.cpp
+  imra_bench_hover_eigen     # hover_eigen_bench.cpp
+  imra_bench_threads         # threads_bench.cpp
 )
 
 add_executable(imra_bench_structure EXCLUDE_FROM_ALL structural_operator_bench.cpp)
@@ -21,6 +23,13 @@ target_compile_definitions(imra_bench_structure PRIVATE IMRA_SOURCE_DIR="${CMAKE
 
 add_executable(imra_bench_forward_flight EXCLUDE_FROM_ALL forward_flight_bench.cpp)
 target_link_libraries(imra_bench_forward_flight PRIVATE imra_core benchmark::benchmark)
+
+add_executable(imra_bench_hover_eigen EXCLUDE_FROM_ALL hover_eigen_bench.cpp)
+target_link_libraries(imra_bench_hover_eigen PRIVATE imra_core benchmark::benchmark)
+
+add_executable(imra_bench_threads EXCLUDE_FROM_ALL threads_bench.cpp)
+target_link_libraries(imra_bench_threads PRIVATE imra_app benchmark::benchmark)
+target_compile_definitions(imra_bench_threads PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_custom_target(benchmarks DEPENDS ${IMRA_BENCHMARKS}
                   COMMENT "Benchmarks built in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -68,7 +68,7 @@ target_link_libraries(imra_core PUBLIC imra_io imra_structure Eigen3::Eigen Cere
 
 # The application layer: the run driver (deck -> model -> solvers -> outputs)
 # and the exit codes; used by the imra command, the validation harness and tests.
-add_library(imra_app app/run_case.cpp)
+add_library(imra_app app/run_case.cpp app/thread_count.cpp)
 target_link_libraries(imra_app PUBLIC imra_core)
 
 # Readers of the validation cases (validation/cases/*/case.txt) and the reference

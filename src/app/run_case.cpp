@@ -2,6 +2,11 @@
 
 #include "report/forward_flight_report.hpp"
 
+#include <cstdlib>
+#include <thread>
+
+#include "app/thread_count.hpp"
+
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -138,10 +143,20 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
         << deck::unit_system_name(loaded->first.units) << ")\n";
     return kExitOk;
   }
+  ThreadCount tc;
+  try {
+    tc = resolve_threads(std::getenv("IMRA_THREADS"), loaded->second.threads,
+                         static_cast<int>(std::thread::hardware_concurrency()), ranks_on_node());
+  } catch (const std::invalid_argument& e) {
+    err << "imra: " << e.what() << "; nothing was solved or written\n";
+    return kExitUsage;
+  }
+  loaded->second.threads = tc.threads;
   CaseResults r;
   try {
     Progress tell;
     if (progress) tell = [&](const std::string& s) { *progress << "imra: " << deck_path << ": " << s << std::endl; };
+    tell(std::to_string(tc.threads) + " thread(s) inside the case (" + tc.source + ")");
     r = solve_case(std::move(loaded->first), std::move(loaded->second), tell);
   } catch (const solve::SolverError& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";

@@ -168,3 +168,43 @@ TEST(AtomicFile, FailureLeavesNothing) {
 }
 
 }  // namespace imra::app
+
+namespace imra::app {
+
+// Threads inside a case give the same bytes (doc/parallel.md): a two-point sweep (hover on
+// the eigenvalue route, mu = 0.2 on the Floquet route, harmonic-balance trim, QL, Floquet)
+// run on 1 and on 2 threads; every file of the output set compared byte for byte, so
+// every number in the listing, the results and the CSVs.
+TEST(RunCase, ThreadCountDoesNotChangeTheResults) {
+  const imra::testing::UniqueTempDir tmp("imra_run_case_threads");
+  const fs::path d = tmp.path();
+  std::ofstream(d / "threads.deck")
+      << "UNITS, NONDIM\nROTOR, 4, 1.0, 1.0, 0.0, 0.0, 5.305168906\n"
+         "BLSTA, 0.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "BLSTA, 1.0, 1.0, 0.009963734922, 0.02990433356, 0.002292111211, , 0.0, 0.025\n+, 0.0, 0.0, 0.055, 0.0\n"
+         "AERO, 6.283185, 0.01, 0.0\nFLIGHT, 0.0, 0.005\nMESH, 4\nMODES, 1, 1, 1\nSTRUCT, EXPLICIT, ANALYTIC\n"
+         "TRIM, PRESCR, , UNIFORM\nCONTROL, 8.0\nPERIOD, QL, 2, 16\nFLOQUET\n"
+         "SWEEP, MU, 0.0, 0.2, 0.2\nTHREADS, 1\nENDDATA\n";
+  const char* saved = std::getenv("IMRA_THREADS");
+  const std::string keep = saved ? saved : "";
+  std::ostringstream out, err;
+  std::set<std::string> files;
+  for (const char* n : {"1", "2"}) {
+    ::setenv("IMRA_THREADS", n, 1);  // wins over the card's 1
+    std::ostringstream progress;
+    ASSERT_EQ(run_deck((d / "threads.deck").string(), (d / n).string(), false, out, err, {}, &progress), kExitOk)
+        << err.str();
+    EXPECT_NE(progress.str().find(std::string(n) + " thread(s) inside the case (IMRA_THREADS)"), std::string::npos)
+        << progress.str();
+  }
+  if (saved) ::setenv("IMRA_THREADS", keep.c_str(), 1);
+  else ::unsetenv("IMRA_THREADS");
+  for (const auto& e : fs::directory_iterator(d / "1")) files.insert(e.path().filename().string());
+  EXPECT_TRUE(files.count("threads.json") && files.count("threads.out")) << files.size();
+  for (const auto& f : files) EXPECT_EQ(slurp(d / "1" / f), slurp(d / "2" / f)) << f;
+  const std::string listing = slurp(d / "1" / "threads.out");
+  EXPECT_NE(listing.find("eigenvalues of the constant A"), std::string::npos);
+  EXPECT_NE(listing.find("CVODE steps; not axisymmetric"), std::string::npos);
+}
+
+}  // namespace imra::app
