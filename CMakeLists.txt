@@ -48,6 +48,14 @@ imra_test(NAME makefile_local_overrides LABELS unit TIMEOUT 60 QUICK
           COMMAND sh ${CMAKE_SOURCE_DIR}/tools/check_makefile_local.sh ${CMAKE_SOURCE_DIR}
                   ${CMAKE_BINARY_DIR}/makefile-local-test)
 
+# A sweep on 2 MPI ranks against the serial run (only when imra is built with MPI).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(IMRA_HAVE_MPI AND MPIEXEC_EXECUTABLE AND Python3_FOUND)
+  imra_test(NAME mpi_sweep_two_ranks LABELS validation TIMEOUT 300
+            COMMAND sh ${CMAKE_SOURCE_DIR}/tools/check_mpi_sweep.sh $<TARGET_FILE:imra> ${MPIEXEC_EXECUTABLE}
+                    ${CMAKE_SOURCE_DIR}/validation/mpi_sweep ${CMAKE_BINARY_DIR}/mpi-sweep-test)
+endif()
+
 # The committed card reference must match what the registry generates.
 imra_test(NAME deck_reference_is_current LABELS unit deck TIMEOUT 60 QUICK
           COMMAND ${CMAKE_COMMAND} -DIMRA=$<TARGET_FILE:imra>

@@ -10,8 +10,8 @@
 // controls, 2 harmonics) and resamples it to 72 azimuths.
 //   BM_HoverLinearization/<basis>   one linearize_state about the steady response
 //   BM_HoverEigenproblem/<basis>    eig(A) and the identification of the exponents with the modes
-//   BM_HoverEigenRoute/<basis>      floquet_stability, ROUTE AUTO: 3 linearizations (A and the
-//                                   constancy check) + eig(A) + identification, one thread
+//   BM_HoverEigenRoute/<basis>/threads:T  floquet_stability, ROUTE AUTO: 2 linearizations (A and
+//                                   the constancy check, on T threads) + eig(A) + identification
 //   BM_HoverFloquetRoute/<basis>    floquet_stability, ROUTE FLOQUET: 72 linearizations + the
 //                                   transition matrix (2n columns on 2 threads, rtol 1e-11)
 #include <benchmark/benchmark.h>
@@ -96,10 +96,17 @@ void bm_eigenproblem(benchmark::State& st, const Basis* b) {
   }
 }
 
-void bm_route(benchmark::State& st, const Basis* b, solve::StabilityRoute route) {
+void bm_route(benchmark::State& st, const Basis* b, solve::StabilityRoute route, int threads) {
   const Setup& s = setup(*b);
+  const solve::ParallelEquations par(threads, [&] {
+    model::StructuralOptions so;
+    so.path = model::StructuralPath::FullyImplicit;
+    so.jacobian = model::JacobianMethod::Automatic;
+    return std::make_unique<solve::BladeEquations>(s.rotor, s.modes, s.basis, b->elements, so, solve::AeroOptions{});
+  });
   solve::StabilityOptions o;
   o.route = route;
+  o.parallel = &par;
   for (auto _ : st) {
     const solve::StabilityResult r = solve::floquet_stability(*s.eq, s.flight, s.response, o);
     if (r.eigen_route() != (route == solve::StabilityRoute::Automatic))
@@ -124,11 +131,12 @@ int main(int argc, char** argv) {
     const std::string n = b.name;
     add(benchmark::RegisterBenchmark(("BM_HoverLinearization/" + n).c_str(), bm_linearization, &b), false);
     add(benchmark::RegisterBenchmark(("BM_HoverEigenproblem/" + n).c_str(), bm_eigenproblem, &b), false);
-    add(benchmark::RegisterBenchmark(("BM_HoverEigenRoute/" + n).c_str(), bm_route, &b,
-                                     solve::StabilityRoute::Automatic),
-        false);
-    add(benchmark::RegisterBenchmark(("BM_HoverFloquetRoute/" + n).c_str(), bm_route, &b,
-                                     solve::StabilityRoute::Floquet),
+    for (int t : {1, 2})
+      add(benchmark::RegisterBenchmark(("BM_HoverEigenRoute/" + n + "/threads:" + std::to_string(t)).c_str(),
+                                       bm_route, &b, solve::StabilityRoute::Automatic, t),
+          false);
+    add(benchmark::RegisterBenchmark(("BM_HoverFloquetRoute/" + n + "/threads:2").c_str(), bm_route, &b,
+                                     solve::StabilityRoute::Floquet, 2),
         true);
   }
   benchmark::Initialize(&argc, argv);

@@ -68,7 +68,7 @@ target_link_libraries(imra_core PUBLIC imra_io imra_structure Eigen3::Eigen Cere
 
 # The application layer: the run driver (deck -> model -> solvers -> outputs)
 # and the exit codes; used by the imra command, the validation harness and tests.
-add_library(imra_app app/run_case.cpp app/thread_count.cpp)
+add_library(imra_app app/run_case.cpp app/thread_count.cpp app/point_archive.cpp)
 target_link_libraries(imra_app PUBLIC imra_core)
 
 # Readers of the validation cases (validation/cases/*/case.txt) and the reference
@@ -88,6 +88,21 @@ endif()
 
 add_executable(imra app/main.cpp)
 target_link_libraries(imra PRIVATE imra_app)
+# Distributed sweeps (doc/parallel.md): optional, only when CMake finds MPI (Debian libopenmpi-dev).
+option(IMRA_WITH_MPI "Distribute sweeps with MPI when MPI is found" ON)
+if(IMRA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(IMRA_WITH_MPI AND MPI_CXX_FOUND)
+  message(STATUS "MPI found (${MPI_CXX_LIBRARIES}): imra distributes sweeps under mpirun")
+  target_sources(imra PRIVATE app/mpi_distribution.cpp)
+  target_link_libraries(imra PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(imra PRIVATE IMRA_HAVE_MPI=1)
+  set(IMRA_HAVE_MPI ON PARENT_SCOPE)
+  set(IMRA_HAVE_MPI ON)
+else()
+  message(STATUS "MPI not found (Debian: libopenmpi-dev): imra runs sweeps in one process")
+endif()
 if(TARGET imra_figures)
   target_link_libraries(imra PRIVATE imra_figures)
   target_compile_definitions(imra PRIVATE IMRA_HAVE_FIGURES=1)

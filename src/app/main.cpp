@@ -10,12 +10,18 @@
 #include <algorithm>
 #include <exception>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "deck/card_docs.hpp"
 #include "imra_config.hpp"
 #include "app/run_case.hpp"
+#if IMRA_HAVE_MPI
+#include <mpi.h>
+
+#include "app/mpi_distribution.hpp"
+#endif
 #if IMRA_HAVE_FIGURES
 #include "figures/figure_output.hpp"
 #include "figures/figure_spec.hpp"
@@ -66,9 +72,41 @@ int render_figures(const imra::report::CaseResults& r, const std::string& out_di
 
 }  // namespace
 
+int run_command(const std::vector<std::string>& a);
+
+#if IMRA_HAVE_MPI
+// Under mpirun (more than one rank) `imra run` distributes its sweep (app/mpi_distribution.hpp);
+// every other command runs on rank 0 only. A plain `imra` (one rank) is the serial program.
+imra::app::Distribution* g_distribution = nullptr;
+#endif
+
 int main(int argc, char** argv) {
-  using namespace imra;
   std::vector<std::string> a(argv + 1, argv + argc);
+#if IMRA_HAVE_MPI
+  MPI_Init(&argc, &argv);
+  imra::app::Distribution d = imra::app::mpi_distribution();
+  int rc = 0;
+  if (d.ranks > 1) {
+    g_distribution = &d;
+    rc = (!a.empty() && a[0] == "run") || d.root() ? run_command(a) : 0;
+  } else {
+    rc = run_command(a);
+  }
+  // An internal error on one rank would leave the others waiting in the gather: end them all.
+  if (d.ranks > 1 && rc == imra::app::kExitInternal) MPI_Abort(MPI_COMM_WORLD, rc);
+  // The exit code of the run is the largest over the ranks (a failed point is marked in the
+  // outputs and makes the run exit non-zero on rank 0).
+  int worst = rc;
+  MPI_Reduce(&rc, &worst, 1, MPI_INT, MPI_MAX, 0, MPI_COMM_WORLD);
+  MPI_Finalize();
+  return d.root() ? worst : rc;
+#else
+  return run_command(a);
+#endif
+}
+
+int run_command(const std::vector<std::string>& a) {
+  using namespace imra;
   try {
     if (a.empty()) return usage(std::cerr, app::kExitUsage);
     if (a[0] == "--version" || a[0] == "-V") {
@@ -97,7 +135,16 @@ int main(int argc, char** argv) {
         else return usage(std::cerr, app::kExitUsage);
       }
       if (deck.empty()) return usage(std::cerr, app::kExitUsage);
+#if IMRA_HAVE_MPI
+      if (g_distribution && !g_distribution->root()) {
+        std::ostringstream none;  // only rank 0 reports and writes
+        return app::run_deck(deck, out, false, none, std::cerr, render_figures, nullptr, g_distribution);
+      }
+      return app::run_deck(deck, out, false, std::cout, std::cerr, render_figures, quiet ? nullptr : &std::cerr,
+                           g_distribution);
+#else
       return app::run_deck(deck, out, false, std::cout, std::cerr, render_figures, quiet ? nullptr : &std::cerr);
+#endif
     }
     if (a[0] == "plot") {
       std::vector<std::string> specs;

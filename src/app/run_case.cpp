@@ -60,7 +60,9 @@ std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::s
   return load_into(path, err, diag);
 }
 
-CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& progress) {
+CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& progress, const Distribution* dist) {
+  const bool distributed = dist && dist->ranks > 1;
+  const bool root = !distributed || dist->root();
   CaseResults r;
   r.deck = std::move(d);
   auto stage = [&](const std::string& s) {
@@ -87,7 +89,11 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
   } catch (const std::runtime_error& e) {
     throw solve::SolverError(e.what());
   }
-  for (const auto& L : ac.statics) {
+  if (!root && !(ac.forward.requested && ac.forward.sweep)) {
+    r.analysis = std::move(ac);  // nothing for this rank: rank 0 solves a case without a sweep
+    return r;
+  }
+  for (const auto& L : (root ? ac.statics : std::vector<model::StaticLoadCase>{})) {
     stage("static load case " + std::to_string(r.statics.size() + 1) + "/" + std::to_string(ac.statics.size()));
     CaseResults::StaticCase sc{L, solve::solve_static(ac.rotor, ac.n_elements, ac.structure, ac.modes.pitch, L), {}};
     auto fail = [&](const solve::StaticResult& s) {
@@ -110,13 +116,30 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
       }
     r.statics.push_back(std::move(sc));
   }
-  if (ac.fan.requested) stage("fan plot: " + std::to_string(ac.fan.steps + 1) + " rotor speeds");
-  if (ac.fan.requested)
+  if (root && ac.fan.requested) stage("fan plot: " + std::to_string(ac.fan.steps + 1) + " rotor speeds");
+  if (root && ac.fan.requested)
     r.fan = fem::fan_plot(ac.rotor, ac.n_elements, ac.modes.pitch, ac.fan, ac.modes.n_print);
   if (ac.forward.requested) {
     stage("forward flight");
+    solve::PointBlock block;
+    if (distributed && ac.forward.sweep) {
+      const int n = ac.forward.sweep->parameter == model::SweepParameter::Path
+                        ? 3
+                        : static_cast<int>(ac.forward.sweep->values.size());
+      block = solve::block_of(n, dist->rank, dist->ranks);
+      stage("forward flight: points " + std::to_string(block.first + 1) + "-" + std::to_string(block.last) + " of " +
+            std::to_string(n) + " on rank " + std::to_string(dist->rank) + " of " + std::to_string(dist->ranks));
+    }
     r.forward = solve::solve_forward_flight(ac, ac.rotor, r.modes, r.basis,
-                                            [&](const std::string& p) { stage("forward flight " + p); });
+                                            [&](const std::string& p) { stage("forward flight " + p); }, block);
+    if (distributed && ac.forward.sweep) {
+      std::vector<solve::FlightPoint> all = dist->gather(r.forward->points);
+      if (!root) {
+        r.analysis = std::move(ac);
+        return r;
+      }
+      r.forward->points = std::move(all);
+    }
     // One point: a failure is a solver failure (no results). A sweep keeps its
     // failed points, marked, and run_deck exits non-zero after writing.
     if (!ac.forward.sweep && !r.forward->all_converged()) {
@@ -131,7 +154,7 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
 }
 
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
-             std::ostream& err, const AfterWrite& after_write, std::ostream* progress) {
+             std::ostream& err, const AfterWrite& after_write, std::ostream* progress, const Distribution* dist) {
   deck::Diagnostics diag;
   auto loaded = load_into(deck_path, err, diag);
   if (!loaded) {
@@ -156,8 +179,9 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
   try {
     Progress tell;
     if (progress) tell = [&](const std::string& s) { *progress << "imra: " << deck_path << ": " << s << std::endl; };
-    tell(std::to_string(tc.threads) + " thread(s) inside the case (" + tc.source + ")");
-    r = solve_case(std::move(loaded->first), std::move(loaded->second), tell);
+    if (tell) tell(std::to_string(tc.threads) + " thread(s) inside the case (" + tc.source + ")");
+    r = solve_case(std::move(loaded->first), std::move(loaded->second), tell, dist);
+    if (dist && !dist->root()) return kExitOk;  // rank 0 writes the outputs
   } catch (const solve::SolverError& e) {
     err << "imra: " << deck_path << ": solver failure; no results written\n" << e.what() << "\n";
     return kExitSolverFailure;

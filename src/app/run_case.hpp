@@ -20,8 +20,21 @@ using report::CaseResults;
 // Told each stage of a run as it starts ("rotating modes: 200 elements").
 using Progress = std::function<void(const std::string& stage)>;
 
+// A distributed run (app/distributed_sweep.hpp): this process is rank `rank` of `ranks`.
+// A sweep's points are split into `ranks` contiguous blocks (solve::block_of); each rank
+// solves its own, and `gather` (called on every rank with its block's points, in order)
+// returns on rank 0 every point of the sweep in order (elsewhere: anything). Only rank 0
+// solves the rest of the case (statics, fan plot, a single point, the basis check) and
+// writes the output set.
+struct Distribution {
+  int rank = 0, ranks = 1;
+  std::function<std::vector<solve::FlightPoint>(const std::vector<solve::FlightPoint>& mine)> gather;
+  bool root() const { return rank == 0; }
+};
+
 // Solves an analysis case (throws solve::SolverError with the history on non-convergence).
-CaseResults solve_case(deck::Deck deck, model::AnalysisCase analysis, const Progress& progress = {});
+CaseResults solve_case(deck::Deck deck, model::AnalysisCase analysis, const Progress& progress = {},
+                       const Distribution* distribution = nullptr);
 
 // Reads a deck; on errors prints them to `err` and returns nullopt.
 std::optional<std::pair<deck::Deck, model::AnalysisCase>> load_case(const std::string& path, std::ostream& err);
@@ -35,7 +48,9 @@ using AfterWrite = std::function<int(const CaseResults& results, const std::stri
 
 // imra run / imra check. Returns the exit code. With `progress` set, a line per stage
 // of the run ("imra: <deck>: rotating modes ...") goes there (imra run prints it on stderr).
+// With `distribution` (ranks > 1), ranks other than 0 solve their block and write nothing.
 int run_deck(const std::string& deck_path, const std::string& out_dir, bool check_only, std::ostream& out,
-             std::ostream& err, const AfterWrite& after_write = {}, std::ostream* progress = nullptr);
+             std::ostream& err, const AfterWrite& after_write = {}, std::ostream* progress = nullptr,
+             const Distribution* distribution = nullptr);
 
 }  // namespace imra::app

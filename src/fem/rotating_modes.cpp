@@ -52,16 +52,19 @@ ModalSolution rotating_modes(const model::RotorModel& rotor, BladeMatrices matri
 
   std::array<int, kModeKinds> count{0, 0, 0, 0};
   const auto& g = rotor.damping;
+  // The energy fractions of every mode at once (fem/mode_classification.hpp).
+  const std::vector<EnergyFractions> kinetic = kinetic_energy_fractions(bm, es.eigenvectors());
+  const std::vector<EnergyFractions> strain = strain_energy_fractions(bm, es.eigenvectors());
   for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
     Mode m;
     m.omega_squared = es.eigenvalues()[k];
     m.frequency = std::copysign(std::sqrt(std::abs(m.omega_squared)), m.omega_squared);
     Eigen::VectorXd q = es.eigenvectors().col(k);  // unit generalised mass (Eigen normalises q^T M q = 1)
-    m.kinetic_fractions = kinetic_energy_fractions(bm, q);
+    m.kinetic_fractions = kinetic[static_cast<size_t>(k)];
     m.kind = dominant_kind(m.kinetic_fractions);
     m.order = ++count[static_cast<size_t>(m.kind)];
     m.label = kind_prefix(m.kind) + std::to_string(m.order);
-    const auto se = strain_energy_fractions(bm, q);
+    const EnergyFractions& se = strain[static_cast<size_t>(k)];
     m.structural_damping_ratio = 0.5 * (g.g_lag * se[0] + g.g_flap * se[1] + g.g_torsion * se[2]);
     Eigen::VectorXd full = bm.expand(q);
     // Sign: the dominant field's tip displacement (or largest entry) positive.

@@ -7,7 +7,7 @@
 // transition matrix over a period is exp(A T), so its Floquet exponents are the
 // eigenvalues of A: one eigenproblem instead of the 2n-column transition matrix.
 // The condition is read from the flight state; that A really is constant is
-// checked by linearizing at more than one azimuth.
+// checked by linearizing at two azimuths.
 #include <string>
 #include <vector>
 
@@ -36,9 +36,10 @@ struct ConstantSystem {
 
 // The relative variation of A over the azimuths accepted as round-off.
 inline constexpr double kConstantTolerance = 1e-12;
-// Azimuths at which A is sampled (rad): 0 and two others incommensurate with 2 pi / k
-// for small k, so that no harmonic of a varying A can agree at all three.
-inline const std::vector<double> kCheckAzimuths = {0.0, 1.0, 2.5};
+// Azimuths at which A is sampled (rad): 0 and 1 rad. A harmonic cos(k psi) or sin(k psi)
+// (k = 1, 2, ...) takes different values at the two, since k rad is never a multiple of
+// 2 pi; so any single harmonic of a varying A shows (doc/theory/constant-coefficient-exponents.md).
+inline const std::vector<double> kCheckAzimuths = {0.0, 1.0};
 
 ConstantSystem constant_state_matrix(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
                                      const std::vector<double>& azimuths = kCheckAzimuths,

@@ -65,7 +65,7 @@ TEST(ConstantCoefficient, HoverExponentsEqualTheFloquetRoute) {
   ASSERT_EQ(axisymmetry_violation(f), "");
   const PeriodicResponse r = response(eq, f);
 
-  // A is constant: at three azimuths about the steady response, and at the response's
+  // A is constant: at the check azimuths about the steady response, and at the response's
   // own 24 azimuths (where the state differs by the solver's tolerance only).
   const ConstantSystem c = constant_state_matrix(eq, f, r);
   EXPECT_TRUE(c.constant) << c.reason;

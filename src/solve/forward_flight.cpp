@@ -1,5 +1,6 @@
 #include "solve/forward_flight.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -96,9 +97,15 @@ struct PointSetup {
 
 }  // namespace
 
+PointBlock block_of(int points, int rank, int ranks) {
+  const int base = points / ranks, extra = points % ranks;
+  const int first = rank * base + std::min(rank, extra);
+  return {first, first + base + (rank < extra ? 1 : 0)};
+}
+
 ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const model::RotorModel& rotor,
                                           const fem::ModalSolution& modes, const std::vector<int>& basis,
-                                          const std::function<void(const std::string&)>& progress) {
+                                          const std::function<void(const std::string&)>& progress, PointBlock block) {
   const model::ForwardFlightCase& ff = ac.forward;
   ForwardFlightResults out;
   AeroOptions ao;
@@ -164,7 +171,9 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   Eigen::MatrixXd warm_c;
   Eigen::VectorXd warm_t;
   std::vector<ModeExponent> previous;
-  for (size_t k = 0; k < points.size(); ++k) {
+  const size_t first = static_cast<size_t>(std::max(0, block.first));
+  const size_t last = block.last < 0 ? points.size() : std::min(points.size(), static_cast<size_t>(block.last));
+  for (size_t k = first; k < last; ++k) {
     const PointSetup& ps = points[k];
     if (progress) progress("point " + std::to_string(k + 1) + "/" + std::to_string(points.size()) + " (" + labels[k] + ")");
     FlightPoint fp;

@@ -69,8 +69,19 @@ struct ForwardFlightResults {
 
 // `rotor`: the tuned model; `modes`/`basis`: its rotating modes and the basis.
 // `progress` (if set) is told the point about to be solved: "point 3/12 (mu = 0.200)".
+// `block` [first, last): solve only those points of the sweep (a distributed run's share,
+// app/distributed_sweep.hpp), the first from a cold start and each next one from the last
+// converged one of the block; the results then hold those points only. Default: all.
+struct PointBlock {
+  int first = 0, last = -1;  // last < 0: to the end
+};
+// The contiguous block of rank `rank` of `ranks` over `points` points (sizes differ by at most 1,
+// the larger blocks first).
+PointBlock block_of(int points, int rank, int ranks);
+
 ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const model::RotorModel& rotor,
                                           const fem::ModalSolution& modes, const std::vector<int>& basis,
-                                          const std::function<void(const std::string&)>& progress = {});
+                                          const std::function<void(const std::string&)>& progress = {},
+                                          PointBlock block = {});
 
 }  // namespace imra::solve

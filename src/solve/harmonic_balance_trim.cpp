@@ -203,16 +203,22 @@ class CoupledCost : public ceres::CostFunction {
   const CoupledProblem& p_;
 };
 
+// Keeps the history, and stops Ceres as soon as the asked tolerance is met: the cost is
+// 1/2 |r|^2, so cost <= 1/2 tol^2 gives |r|_2 <= tol and so every residual within tol
+// (doc/theory/trim.md, "Stopping"). Without it Levenberg-Marquardt ran on to a cost of
+// 1e-31 where 1e-8 was asked.
 class HistoryCallback : public ceres::IterationCallback {
  public:
-  explicit HistoryCallback(std::vector<TrimIteration>& h) : h_(h) {}
+  HistoryCallback(std::vector<TrimIteration>& h, double tolerance) : h_(h), stop_cost_(0.5 * tolerance * tolerance) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     h_.push_back({s.iteration, s.cost, s.gradient_max_norm, s.step_norm});
+    if ((s.iteration == 0 || s.step_is_successful) && s.cost <= stop_cost_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
   }
 
  private:
   std::vector<TrimIteration>& h_;
+  double stop_cost_;
 };
 
 }  // namespace
@@ -242,7 +248,7 @@ TrimResult trim_harmonic_balance(const BladeEquations& eq, const TrimProblem& tr
   so.parameter_tolerance = 1e-14;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
-  HistoryCallback cb(out.history);
+  HistoryCallback cb(out.history, o.tolerance);
   so.callbacks.push_back(&cb);
   so.update_state_every_iteration = false;
   ceres::Solver::Summary summary;
@@ -258,7 +264,10 @@ TrimResult trim_harmonic_balance(const BladeEquations& eq, const TrimProblem& tr
   out.trim_residual = ev.trim.size() ? ev.trim.cwiseAbs().maxCoeff() : 0.0;
   out.converged = summary.IsSolutionUsable() && out.response_residual <= o.tolerance && out.trim_residual <= o.tolerance;
   std::ostringstream msg;
-  msg << "Ceres: " << summary.message << "; max |R-hat| = " << out.response_residual
+  msg << "Ceres: "
+      << (summary.termination_type == ceres::USER_SUCCESS ? std::string("stopped at the asked tolerance")
+                                                           : summary.message)
+      << "; max |R-hat| = " << out.response_residual
       << ", max |trim residual| = " << out.trim_residual << " (tolerance " << o.tolerance << ")";
   out.message = msg.str();
 

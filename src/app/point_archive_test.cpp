@@ -1,0 +1,62 @@
+#include "app/point_archive.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+namespace imra::app {
+
+// Two points (one converged with its exponents, one failed) survive the trip through
+// bytes: every field compared, and the bytes of the copy equal the original's.
+TEST(PointArchive, RoundTripKeepsEveryField) {
+  std::vector<solve::FlightPoint> pts(2);
+  solve::FlightPoint& a = pts[0];
+  a.value = 0.25, a.label = "mu = 0.250", a.advance_ratio = 0.25;
+  a.trim.converged = true, a.trim.message = "ok";
+  a.trim.history = {{0, 1.5, 2.5, 3.5}, {1, 1e-19, 2e-9, 3e-7}};
+  a.trim.variables = Eigen::VectorXd::LinSpaced(6, 0.1, 0.6);
+  a.trim.reduced_jacobian = Eigen::MatrixXd::Random(6, 6);
+  a.flight.controls.theta1s = -0.03, a.flight.stream.mu_x = 0.25, a.flight.stream.inflow.kx = 0.7;
+  a.response.method = "quasilinearization", a.response.psi = {0.0, 3.14};
+  a.response.y = Eigen::MatrixXd::Random(6, 2), a.response.history = {{1, 1e-9, 2e-9, "converged"}};
+  a.tip = Eigen::MatrixXd::Random(3, 2);
+  a.loads.force = {1e-3, 2e-3, 5e-3};
+  a.checks = {{"harmonic balance", true, 1e-7, 0.1, "3 iterations"}};
+  a.corrections = {{0, 1e-9, 2e-9}};
+  solve::StabilityResult s;
+  s.labels = {"LAG1"};
+  s.route = "eigenvalues of the constant A (axisymmetric condition)";
+  solve::IdentifiedExponent e;
+  e.exponent.multiplier = {0.5, -0.25}, e.exponent.eigenvector = Eigen::VectorXcd::Random(2);
+  e.participation = {1.0}, e.damping = -0.01, e.frequency = 0.73;
+  s.all = {e};
+  s.modes.resize(1);
+  s.modes[0].mode = "LAG1", s.modes[0].real = -0.01, s.modes[0].found = true, s.modes[0].continued = true;
+  a.stability = s;
+  pts[1].status = "trim failed", pts[1].failure = "the trim did not converge:\n  iter ...";
+  const std::string bytes = pack_points(pts);
+  const std::vector<solve::FlightPoint> back = unpack_points(bytes);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(pack_points(back), bytes);
+  EXPECT_EQ(back[0].label, a.label);
+  EXPECT_EQ(back[0].trim.reduced_jacobian, a.trim.reduced_jacobian);
+  EXPECT_EQ(back[0].trim.history[1].cost, 1e-19);
+  EXPECT_EQ(back[0].response.y, a.response.y);
+  EXPECT_EQ(back[0].flight.stream.inflow.kx, 0.7);
+  ASSERT_TRUE(back[0].stability.has_value());
+  EXPECT_EQ(back[0].stability->all[0].exponent.eigenvector, e.exponent.eigenvector);
+  EXPECT_EQ(back[0].stability->route, s.route);
+  EXPECT_TRUE(back[0].stability->modes[0].continued);
+  EXPECT_FALSE(back[1].ok());
+  EXPECT_EQ(back[1].failure, pts[1].failure);
+  EXPECT_FALSE(back[1].stability.has_value());
+}
+
+TEST(PointArchive, TruncatedOrForeignBytesAreRejected) {
+  const std::string bytes = pack_points(std::vector<solve::FlightPoint>(1));
+  EXPECT_THROW(unpack_points(bytes.substr(0, bytes.size() - 1)), std::runtime_error);
+  EXPECT_THROW(unpack_points(bytes + "x"), std::runtime_error);
+  EXPECT_THROW(unpack_points("not an archive"), std::runtime_error);
+}
+
+}  // namespace imra::app
