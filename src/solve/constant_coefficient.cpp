@@ -62,10 +62,7 @@ std::vector<CharacteristicExponent> constant_system_exponents(const Eigen::Matri
     c.eigenvector = es.eigenvectors().col(k);
     out.push_back(c);
   }
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-    if (a.exponent.real() != b.exponent.real()) return a.exponent.real() > b.exponent.real();
-    return a.exponent.imag() > b.exponent.imag();
-  });
+  sort_least_stable_first(out);
   return out;
 }
 

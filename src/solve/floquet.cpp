@@ -19,6 +19,13 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   return {h.phi.back(), h.steps};
 }
 
+void sort_least_stable_first(std::vector<CharacteristicExponent>& exponents) {
+  std::stable_sort(exponents.begin(), exponents.end(), [](const auto& a, const auto& b) {
+    if (a.exponent.real() != b.exponent.real()) return a.exponent.real() > b.exponent.real();
+    return a.exponent.imag() > b.exponent.imag();
+  });
+}
+
 std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::MatrixXd& phi, double period) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(phi);
   if (es.info() != Eigen::Success) throw SolverError("Floquet: eigenvalues of the transition matrix failed");
@@ -30,10 +37,7 @@ std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::Matrix
     c.eigenvector = es.eigenvectors().col(k);
     out.push_back(c);
   }
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-    if (a.exponent.real() != b.exponent.real()) return a.exponent.real() > b.exponent.real();
-    return a.exponent.imag() > b.exponent.imag();
-  });
+  sort_least_stable_first(out);
   return out;
 }
 

@@ -40,6 +40,9 @@ struct CharacteristicExponent {
   Eigen::VectorXcd eigenvector;
 };
 
+// Decreasing real part of the exponent (least stable first), then decreasing imaginary part.
+void sort_least_stable_first(std::vector<CharacteristicExponent>& exponents);
+
 // Sorted by decreasing real part of the exponent (least stable first).
 std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::MatrixXd& phi, double period = 6.283185307179586);
 
