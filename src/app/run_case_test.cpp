@@ -35,7 +35,7 @@ TEST(RunCase, Reproducible) {
   const imra::testing::UniqueTempDir tmp("imra_run_case_repro");
   const fs::path d = tmp.path();
   std::ofstream(d / "small.deck")
-      << kSmallBlade
+      << kSmallBlade <<
          "FLIGHT, 0.2\nMESH, 4\nMODES, 1, 1, 0\nFANPLOT, 0.0, 1.2, 3\nSTRUCT, EXPLICIT, ANALYTIC\n"
          "TRIM, PRESCR, , NONE\nCONTROL, 8.0\nPERIOD, QL, 2, 16\nFLOQUET\nENDDATA\n";
   std::ostringstream out, err;
@@ -111,7 +111,7 @@ TEST(RunCase, FilesNamedInAnIncludeAreRelativeToIt) {
   std::ofstream(d / "elsewhere" / "naca.c81") << "not a C81 table\n";
   std::ofstream(d / "blade" / "aero.inc") << "AIRFOIL, naca.c81, 0.6\n";
   std::ofstream(d / "ff.deck")
-      << kSmallBlade
+      << kSmallBlade <<
          "FLIGHT, 0.2\nMESH, 4\nMODES, 1, 1, 0\nSTRUCT, EXPLICIT, ANALYTIC\nTRIM, PRESCR, , NONE\nCONTROL, 8.0\n"
          "INCLUDE 'blade/aero.inc'\nPERIOD, QL, 2, 16\nENDDATA\n";
   const fs::path here = fs::current_path();
@@ -180,7 +180,7 @@ TEST(RunCase, ThreadCountDoesNotChangeTheResults) {
   const imra::testing::UniqueTempDir tmp("imra_run_case_threads");
   const fs::path d = tmp.path();
   std::ofstream(d / "threads.deck")
-      << kSmallBlade
+      << kSmallBlade <<
          "AERO, 6.283185, 0.01, 0.0\nFLIGHT, 0.0, 0.005\nMESH, 4\nMODES, 1, 1, 1\nSTRUCT, EXPLICIT, ANALYTIC\n"
          "TRIM, PRESCR, , UNIFORM\nCONTROL, 8.0\nPERIOD, QL, 2, 16\nFLOQUET\n"
          "SWEEP, MU, 0.0, 0.2, 0.2\nTHREADS, 1\nENDDATA\n";
