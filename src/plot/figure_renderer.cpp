@@ -3,6 +3,8 @@
 // downsamples, then composites all text with FreeType.
 #include <cmath>
 
+#include <algorithm>
+
 #include "plot/figure.hpp"
 #include "plot/gl_canvas.hpp"
 #include "plot/layout.hpp"
@@ -147,9 +149,16 @@ Image render(const Figure& fig) {
     legend_labels(legends.back(), labels);
   }
 
+  // Drawn band by band (gl_canvas.hpp): each band's supersampled raster is at most
+  // kBandPixels samples, so the peak memory does not grow with the figure's size.
   Image img;
-  {
-    GlCanvas canvas(fig.width_px, fig.height_px, supersampling_for(fig.width_px, fig.height_px));
+  img.width = fig.width_px;
+  img.height = fig.height_px;
+  img.rgba.assign(static_cast<std::size_t>(img.width) * img.height * 4, 255);
+  const int scale = supersampling_for(fig.width_px, fig.height_px);
+  const int rows = band_rows(fig.width_px, scale);
+  for (int top = 0; top < fig.height_px; top += rows) {
+    GlCanvas canvas(fig.width_px, fig.height_px, scale, top, std::min(fig.height_px, top + rows));
     for (std::size_t p = 0; p < plan.panels.size(); ++p) {
       const Axes& ax = fig.panels[p];
       const PanelPlan& pp = plan.panels[p];
@@ -160,7 +169,7 @@ Image render(const Figure& fig) {
       draw_frame(canvas, pp);
       draw_legend(canvas, ax, legends[p]);
     }
-    img = canvas.finish();
+    canvas.finish_into(img);
   }
   for (const auto& l : labels) text.draw(img, l.block, l.x, l.y, l.h, l.v, l.color, l.rotated);
   return img;

@@ -28,12 +28,22 @@ int supersampling_for(int width, int height) {
   return s;
 }
 
-GlCanvas::GlCanvas(int width, int height, int scale)
-    : gl_(width * scale, height * scale), width_(width), height_(height), scale_(scale) {
-  glViewport(0, 0, width * scale, height * scale);
+int band_rows(int width, int scale) {
+  const long long per_row = static_cast<long long>(width) * scale * scale;
+  return static_cast<int>(std::max<long long>(1, kBandPixels / std::max<long long>(1, per_row)));
+}
+
+GlCanvas::GlCanvas(int width, int height, int scale, int band_top, int band_bottom)
+    : width_(width),
+      height_(height),
+      scale_(scale),
+      top_(band_top),
+      bottom_(band_bottom < 0 ? height : band_bottom),
+      gl_(width * scale, (bottom_ - top_) * scale) {
+  glViewport(0, 0, width * scale, (bottom_ - top_) * scale);
   glMatrixMode(GL_PROJECTION);
   glLoadIdentity();
-  glOrtho(0, width, height, 0, -1, 1);  // final-image pixels, y down
+  glOrtho(0, width, bottom_, top_, -1, 1);  // final-image pixels of the band, y down
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glDisable(GL_DEPTH_TEST);
@@ -60,9 +70,10 @@ void GlCanvas::set_clip(const std::optional<Rect>& r) {
     return;
   }
   const int x0 = static_cast<int>(std::lround(r->x0)) * scale_, x1 = static_cast<int>(std::lround(r->x1)) * scale_;
-  const int y0 = static_cast<int>(std::lround(r->y0)) * scale_, y1 = static_cast<int>(std::lround(r->y1)) * scale_;
+  const int y0 = (static_cast<int>(std::lround(r->y0)) - top_) * scale_,
+            y1 = (static_cast<int>(std::lround(r->y1)) - top_) * scale_;
   glEnable(GL_SCISSOR_TEST);
-  glScissor(x0, height_ * scale_ - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
+  glScissor(x0, (bottom_ - top_) * scale_ - y1, std::max(0, x1 - x0), std::max(0, y1 - y0));
 }
 
 // Resets the stencil to zero over the bounding box of `tris` (colour writes off).
@@ -133,19 +144,24 @@ void GlCanvas::fill_rect(double x0, double y0, double x1, double y1, Color c) {
 }
 
 Image GlCanvas::finish() {
-  glFinish();
   Image img;
   img.width = width_;
   img.height = height_;
-  img.rgba.resize(static_cast<std::size_t>(width_) * height_ * 4);
+  img.rgba.assign(static_cast<std::size_t>(width_) * height_ * 4, 255);
+  finish_into(img);
+  return img;
+}
+
+void GlCanvas::finish_into(Image& img) {
+  glFinish();
   const unsigned char* src = gl_.pixels();
-  const int sw = width_ * scale_, sh = height_ * scale_;
+  const int sw = width_ * scale_, sh = (bottom_ - top_) * scale_;
   const int n = scale_ * scale_;
   std::vector<unsigned> acc(static_cast<std::size_t>(width_) * 3);
-  for (int r = 0; r < height_; ++r) {
+  for (int r = top_; r < bottom_; ++r) {
     std::fill(acc.begin(), acc.end(), 0u);
     for (int k = 0; k < scale_; ++k) {
-      const int srow = sh - 1 - (r * scale_ + k);  // the GL buffer is bottom row first
+      const int srow = sh - 1 - ((r - top_) * scale_ + k);  // the GL buffer is bottom row first
       const unsigned char* line = src + static_cast<std::size_t>(srow) * sw * 4;
       for (int c = 0; c < width_; ++c)
         for (int j = 0; j < scale_; ++j) {
@@ -163,7 +179,6 @@ Image GlCanvas::finish() {
       out[c * 4 + 3] = 255;
     }
   }
-  return img;
 }
 
 }  // namespace imra::plot

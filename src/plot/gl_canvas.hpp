@@ -12,8 +12,11 @@ namespace imra::plot {
 
 class GlCanvas {
  public:
-  // Clears to white. Throws Error when OSMesa is unusable.
-  GlCanvas(int width, int height, int scale);
+  // Clears to white. Throws Error when OSMesa is unusable. With a band [band_top,
+  // band_bottom) of final-image rows only those rows are rasterised (a buffer of
+  // width x (band_bottom - band_top) at `scale`), so that a large figure is drawn band by
+  // band in a bounded buffer (figure_renderer.cpp); coordinates stay those of the whole image.
+  GlCanvas(int width, int height, int scale, int band_top = 0, int band_bottom = -1);
 
   // Restricts drawing to an integer pixel rectangle; nullopt = whole image.
   void set_clip(const std::optional<Rect>& r);
@@ -30,16 +33,23 @@ class GlCanvas {
 
   int scale() const { return scale_; }
 
-  // Waits for GL and returns the downsampled image (top row first, opaque).
+  // Waits for GL and returns the downsampled image (top row first, opaque); with a band,
+  // an image of the whole size with only the band's rows filled.
   Image finish();
+  // Waits for GL and writes the band's rows, downsampled, into `img` (width x height).
+  void finish_into(Image& img);
 
  private:
+  int width_, height_, scale_, top_, bottom_;
   OsmesaContext gl_;
-  int width_, height_, scale_;
   void draw_bbox(const Triangles& tris);
 };
 
 // Supersampling factor used for a figure of this size.
 int supersampling_for(int width, int height);
+
+// Final-image rows per band so that one band's raster stays within kBandPixels samples.
+inline constexpr long long kBandPixels = 2'000'000;
+int band_rows(int width, int scale);
 
 }  // namespace imra::plot
