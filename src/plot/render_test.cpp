@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "plot/figure.hpp"
+#include "plot/gl_canvas.hpp"
 
 namespace imra::plot {
 namespace {
@@ -302,6 +303,29 @@ TEST(Layout, GridOfPanels) {
   EXPECT_LT(g[0].left_px + g[0].width_px, g[1].left_px);
   EXPECT_EQ(g[2].left_px, g[0].left_px);
   EXPECT_GT(g[2].top_px, g[0].top_px + g[0].height_px);
+}
+
+// A figure taller than one band (gl_canvas.hpp, band_rows) is drawn band by band: a vertical
+// line through the whole plot area is dark on every row, across the band boundaries, and
+// the rows just above and below each boundary agree pixel for pixel away from the line.
+TEST(Render, BandsJoinWithoutSeams) {
+  Figure fig = line_figure();
+  fig.width_px = 800;
+  fig.height_px = 1400;  // 3x3 supersampling: 2400 x 4200 samples, several bands
+  fig.panels[0].series[0].x = {0.5, 0.5};
+  fig.panels[0].series[0].y = {0.0, 1.0};
+  const int rows = band_rows(fig.width_px, supersampling_for(fig.width_px, fig.height_px));
+  ASSERT_LT(rows, fig.height_px / 2);
+  const Image img = render(fig);
+  const PanelGeometry g = layout(fig).front();
+  const int x = static_cast<int>(std::lround(g.x_to_px(0.5)));
+  for (int y = static_cast<int>(g.top_px) + 3; y < static_cast<int>(g.top_px + g.height_px) - 3; ++y)
+    EXPECT_GT(count_dark(img, x - 2, y, x + 3, y + 1), 0) << "row " << y;
+  for (int b = rows; b < fig.height_px; b += rows)
+    for (int xx : {x - 40, x + 40}) {
+      const Rgb u = at(img, xx, b - 1), v = at(img, xx, b);
+      EXPECT_TRUE(u.r == v.r && u.g == v.g && u.b == v.b) << "boundary " << b << " x " << xx;
+    }
 }
 
 }  // namespace
