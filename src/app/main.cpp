@@ -8,6 +8,7 @@
 // Exit codes: 0 ok, 1 deck (or figure specification) errors, 2 usage, 3 solver failure,
 // 4 output error, 5 a figure could not be made, 70 internal error.
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <sstream>
@@ -78,11 +79,20 @@ int run_command(const std::vector<std::string>& a);
 // Under mpirun (more than one rank) `imra run` distributes its sweep (app/mpi_distribution.hpp);
 // every other command runs on rank 0 only. A plain `imra` (one rank) is the serial program.
 imra::app::Distribution* g_distribution = nullptr;
+
+// Started by an MPI launcher (mpirun, mpiexec, srun)? Their environment says so. Without
+// one, imra does not initialise MPI at all: a singleton MPI_Init costs most of a second.
+bool launched_by_mpi() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
 #endif
 
 int main(int argc, char** argv) {
   std::vector<std::string> a(argv + 1, argv + argc);
 #if IMRA_HAVE_MPI
+  if (!launched_by_mpi()) return run_command(a);
   MPI_Init(&argc, &argv);
   imra::app::Distribution d = imra::app::mpi_distribution();
   int rc = 0;
