@@ -14,7 +14,6 @@ set(IMRA_BENCHMARKS
   imra_bench_structure       # structural_operator_bench.cpp
   imra_bench_forward_flight  # forward_flight_bench.cpp
   imra_bench_modal_growth    # modal_growth_bench.cpp
-
   imra_bench_hover_eigen     # hover_eigen_bench.cpp
   imra_bench_threads         # threads_bench.cpp
 )

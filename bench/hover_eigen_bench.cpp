@@ -98,12 +98,7 @@ void bm_eigenproblem(benchmark::State& st, const Basis* b) {
 
 void bm_route(benchmark::State& st, const Basis* b, solve::StabilityRoute route, int threads) {
   const Setup& s = setup(*b);
-  const solve::ParallelEquations par(threads, [&] {
-    model::StructuralOptions so;
-    so.path = model::StructuralPath::FullyImplicit;
-    so.jacobian = model::JacobianMethod::Automatic;
-    return std::make_unique<solve::BladeEquations>(s.rotor, s.modes, s.basis, b->elements, so, solve::AeroOptions{});
-  });
+  const solve::ParallelEquations par(threads);
   solve::StabilityOptions o;
   o.route = route;
   o.parallel = &par;

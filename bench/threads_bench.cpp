@@ -58,12 +58,7 @@ const Setup& setup() {
   return *s;
 }
 
-solve::ParallelEquations copies(const Setup& s, int threads) {
-  return solve::ParallelEquations(threads, [&] {
-    return std::make_unique<solve::BladeEquations>(s.ac.rotor, s.modes, s.basis, s.ac.n_elements, s.ac.structure,
-                                                   solve::AeroOptions{});
-  });
-}
+solve::ParallelEquations on_threads(int threads) { return solve::ParallelEquations(threads); }
 
 void bm_point(benchmark::State& st) {
   const Setup& s = setup();
@@ -78,14 +73,14 @@ void bm_point(benchmark::State& st) {
 
 void bm_state_matrices(benchmark::State& st) {
   const Setup& s = setup();
-  const solve::ParallelEquations par = copies(s, static_cast<int>(st.range(0)));
+  const solve::ParallelEquations par = on_threads(static_cast<int>(st.range(0)));
   for (auto _ : st)
     benchmark::DoNotOptimize(solve::state_matrices(*s.eq, s.point.flight, s.point.response, &par).data());
 }
 
 void bm_floquet(benchmark::State& st) {
   const Setup& s = setup();
-  const solve::ParallelEquations par = copies(s, static_cast<int>(st.range(0)));
+  const solve::ParallelEquations par = on_threads(static_cast<int>(st.range(0)));
   solve::StabilityOptions o;
   o.parallel = &par;
   for (auto _ : st) benchmark::DoNotOptimize(solve::floquet_stability(*s.eq, s.point.flight, s.point.response, o).modes.data());

@@ -183,10 +183,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     model::RotorModel point_rotor = rotor;
     point_rotor.air_density *= ps.density_ratio;
     const BladeEquations eq(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
-    // A copy of the equations per extra thread (solve/parallel_equations.hpp).
-    const ParallelEquations par(ac.threads > 0 ? ac.threads : hardware_threads(), [&] {
-      return std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
-    });
+    const ParallelEquations par(ac.threads > 0 ? ac.threads : hardware_threads());
     if (out.mode_labels.empty()) {
       out.mode_labels = eq.mode_labels();
       out.mode_frequencies = eq.mode_frequencies();
