@@ -38,6 +38,7 @@ add_library(imra_core
   solve/frequency_tuning.cpp
   solve/static_solution.cpp
   solve/floquet.cpp
+  solve/constant_coefficient.cpp
   solve/blade_equations.cpp
   solve/periodic_response.cpp
   solve/trim.cpp
@@ -70,7 +71,7 @@ target_link_libraries(imra_core PRIVATE fmt::fmt)
 
 # The application layer: the run driver (deck -> model -> solvers -> outputs)
 # and the exit codes; used by the imra command, the validation harness and tests.
-add_library(imra_app app/run_case.cpp)
+add_library(imra_app app/run_case.cpp app/thread_count.cpp app/point_archive.cpp)
 target_link_libraries(imra_app PUBLIC imra_core)
 
 # Readers of the validation cases (validation/cases/*/case.txt) and the reference
@@ -90,6 +91,21 @@ endif()
 
 add_executable(imra app/main.cpp)
 target_link_libraries(imra PRIVATE imra_app)
+# Distributed sweeps (doc/parallel.md): optional, only when CMake finds MPI (Debian libopenmpi-dev).
+option(IMRA_WITH_MPI "Distribute sweeps with MPI when MPI is found" ON)
+if(IMRA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+if(IMRA_WITH_MPI AND MPI_CXX_FOUND)
+  message(STATUS "MPI found (${MPI_CXX_LIBRARIES}): imra distributes sweeps under mpirun")
+  target_sources(imra PRIVATE app/mpi_distribution.cpp)
+  target_link_libraries(imra PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(imra PRIVATE IMRA_HAVE_MPI=1)
+  set(IMRA_HAVE_MPI ON PARENT_SCOPE)
+  set(IMRA_HAVE_MPI ON)
+else()
+  message(STATUS "MPI not found (Debian: libopenmpi-dev): imra runs sweeps in one process")
+endif()
 if(TARGET imra_figures)
   target_link_libraries(imra PRIVATE imra_figures)
   target_compile_definitions(imra PRIVATE IMRA_HAVE_FIGURES=1)
@@ -100,6 +116,7 @@ endif()
 
 # Unit tests live beside the code they test (*_test.cpp), labelled `unit`.
 file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/ad/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/deck/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/model/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/fem/*_test.cpp

@@ -10,6 +10,8 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   ode.relative_tolerance = o.relative_tolerance;
   ode.absolute_tolerance = o.absolute_tolerance;
   ode.max_steps = o.max_steps;
+  // Adams, not BDF: Phi' = A Phi is oscillatory and not stiff (doc/theory/floquet.md, "Integrator").
+  ode.stiff = false;
   TransitionHistory h;
   try {
     h = transition_history(A, n, {o.period}, ode, o.threads);
@@ -17,6 +19,13 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
     throw SolverError(std::string("Floquet ") + e.what());
   }
   return {h.phi.back(), h.steps};
+}
+
+void sort_least_stable_first(std::vector<CharacteristicExponent>& exponents) {
+  std::stable_sort(exponents.begin(), exponents.end(), [](const auto& a, const auto& b) {
+    if (a.exponent.real() != b.exponent.real()) return a.exponent.real() > b.exponent.real();
+    return a.exponent.imag() > b.exponent.imag();
+  });
 }
 
 std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::MatrixXd& phi, double period) {
@@ -30,10 +39,7 @@ std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::Matrix
     c.eigenvector = es.eigenvectors().col(k);
     out.push_back(c);
   }
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
-    if (a.exponent.real() != b.exponent.real()) return a.exponent.real() > b.exponent.real();
-    return a.exponent.imag() > b.exponent.imag();
-  });
+  sort_least_stable_first(out);
   return out;
 }
 

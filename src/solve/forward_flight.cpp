@@ -1,5 +1,6 @@
 #include "solve/forward_flight.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <fmt/format.h>
@@ -41,13 +42,14 @@ std::string response_history(const PeriodicResponse& r) {
 
 PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, const FlightState& f,
                             const PeriodicResponse& start, const model::ResponseSpec& rs,
-                            const Eigen::MatrixXd& hb_coefficients) {
+                            const Eigen::MatrixXd& hb_coefficients, const ParallelEquations& par) {
   switch (m) {
     case model::ResponseMethod::Quasilinearization: {
       QuasilinearizationOptions o;
       o.azimuths = rs.azimuths;
       o.tolerance = rs.tolerance;
       o.max_iterations = rs.max_iterations;
+      o.parallel = &par;
       return quasilinearization(eq, f, start, o);
     }
     case model::ResponseMethod::HarmonicBalance: {
@@ -55,6 +57,7 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
       o.harmonics = rs.harmonics;
       o.tolerance = rs.tolerance;
       o.max_iterations = rs.max_iterations;
+      o.parallel = &par;
       const TrimProblem fixed(f);
       TrimResult t = trim_harmonic_balance(eq, fixed, o, &hb_coefficients);
       PeriodicResponse r = resample(t.response, rs.azimuths);
@@ -84,9 +87,15 @@ struct PointSetup {
 
 }  // namespace
 
+PointBlock block_of(int points, int rank, int ranks) {
+  const int base = points / ranks, extra = points % ranks;
+  const int first = rank * base + std::min(rank, extra);
+  return {first, first + base + (rank < extra ? 1 : 0)};
+}
+
 ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const model::RotorModel& rotor,
                                           const fem::ModalSolution& modes, const std::vector<int>& basis,
-                                          const std::function<void(const std::string&)>& progress) {
+                                          const std::function<void(const std::string&)>& progress, PointBlock block) {
   const model::ForwardFlightCase& ff = ac.forward;
   ForwardFlightResults out;
   AeroOptions ao;
@@ -152,7 +161,9 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
   Eigen::MatrixXd warm_c;
   Eigen::VectorXd warm_t;
   std::vector<ModeExponent> previous;
-  for (size_t k = 0; k < points.size(); ++k) {
+  const size_t first = static_cast<size_t>(std::max(0, block.first));
+  const size_t last = block.last < 0 ? points.size() : std::min(points.size(), static_cast<size_t>(block.last));
+  for (size_t k = first; k < last; ++k) {
     const PointSetup& ps = points[k];
     if (progress) progress("point " + std::to_string(k + 1) + "/" + std::to_string(points.size()) + " (" + labels[k] + ")");
     FlightPoint fp;
@@ -162,6 +173,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     model::RotorModel point_rotor = rotor;
     point_rotor.air_density *= ps.density_ratio;
     const BladeEquations eq(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
+    const ParallelEquations par(ac.threads > 0 ? ac.threads : hardware_threads());
     if (out.mode_labels.empty()) {
       out.mode_labels = eq.mode_labels();
       out.mode_frequencies = eq.mode_frequencies();
@@ -176,6 +188,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     ho.harmonics = ff.response.harmonics;
     ho.tolerance = ts.tolerance;
     ho.max_iterations = ts.max_iterations;
+    ho.parallel = &par;
     try {
       fp.trim = trim_harmonic_balance(eq, tp, ho, warm_c.size() ? &warm_c : nullptr, warm_t.size() ? &warm_t : nullptr);
     } catch (const std::exception& e) {
@@ -201,7 +214,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       const model::ResponseSpec& rs = ff.response;
       PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
       for (int it = 0; it <= 8; ++it) {
-        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients);
+        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par);
         if (!fp.response.converged) break;
         fp.loads = rotor_loads(eq, fp.response, fp.flight);
         const Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
@@ -232,7 +245,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
           CrossCheck c;
           c.method = model::response_method_name(m);
           const PeriodicResponse other = run_method(m, eq, fp.flight, resample(fp.trim.response, rs.azimuths), rs,
-                                                    fp.trim.coefficients);
+                                                    fp.trim.coefficients, par);
           c.converged = other.converged;
           c.reference = fp.response.y.cwiseAbs().maxCoeff();
           if (other.converged) c.max_difference = (other.y - fp.response.y).cwiseAbs().maxCoeff();
@@ -252,7 +265,11 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
 
     if (ff.stability.requested) {
       try {
-        StabilityResult s = floquet_stability(eq, fp.flight, fp.response, ff.stability.tolerance);
+        StabilityOptions so;
+        so.relative_tolerance = ff.stability.tolerance;
+        so.route = ff.stability.route;
+        so.parallel = &par;
+        StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);
         if (!previous.empty()) s.modes = mode_exponents(s.all, eq.mode_labels(), &previous);
         previous = s.modes;
         fp.stability = std::move(s);
