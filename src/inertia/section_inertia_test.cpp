@@ -9,13 +9,14 @@
 
 #include <cmath>
 
+#include "ad/time_jet.hpp"
 #include "fem/gauss_quadrature.hpp"
 
 namespace imra::inertia {
 namespace {
 
 using J = TimeJet<double>;
-J jet(double value, double rate = 0.0, double acceleration = 0.0) { return time_jet(value, rate, acceleration); }
+J jet(double value, double rate = 0.0, double acceleration = 0.0) { return ad::time_jet(value, rate, acceleration); }
 
 // Local variables (v, v', w, w', phi, u) as jets; all zero unless set.
 struct Motion {
