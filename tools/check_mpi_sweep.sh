@@ -14,6 +14,7 @@ for k in a b; do
   "$mpiexec" --oversubscribe -np 2 "$imra" run "$case/sweep.deck" -o "$work/mpi_$k" -q
 done
 for f in $(cd "$work/serial" && ls); do
+  [ -d "$work/serial/$f" ] && continue  # <case>.set: the link to the run folder (its files are the names compared)
   cmp "$work/mpi_a/$f" "$work/mpi_b/$f" || { echo "2-rank runs differ in $f"; exit 1; }
 done
 [ "$(cd "$work/serial" && ls)" = "$(cd "$work/mpi_a" && ls)" ] || { echo "the 2-rank run wrote other files"; exit 1; }
