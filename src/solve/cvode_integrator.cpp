@@ -6,9 +6,20 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <string>
 
 namespace imra::solve {
+
+namespace {
+// CVODE's name of a return flag; CVodeGetReturnFlagName allocates it, the caller frees it.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string s = name ? name : "unknown flag " + std::to_string(flag);
+  std::free(name);
+  return s;
+}
+}  // namespace
 
 struct CvodeIntegrator::Impl {
   const OdeProblem* p = nullptr;
@@ -90,14 +101,14 @@ OdeSolution CvodeIntegrator::integrate(double t0, const Eigen::VectorXd& x0, con
     flag = CVodeReInit(d.mem, t0, d.x);
   }
   if (flag == CV_SUCCESS && !times.empty()) flag = CVodeSetStopTime(d.mem, times.back());
-  if (flag != CV_SUCCESS) throw SolverError(std::string("CVODE setup failed: ") + CVodeGetReturnFlagName(flag));
+  if (flag != CV_SUCCESS) throw SolverError("CVODE setup failed: " + flag_name(flag));
   d.rhs_calls = 0;
   OdeSolution out;
   sunrealtype t = t0;
   for (double tout : times) {
     flag = CVode(d.mem, tout, d.x, &t, CV_NORMAL);
     if (flag < 0)
-      throw SolverError(std::string("CVODE failed: ") + CVodeGetReturnFlagName(flag) + " at t = " + std::to_string(t));
+      throw SolverError("CVODE failed: " + flag_name(flag) + " at t = " + std::to_string(t));
     out.states.emplace_back(Eigen::Map<const Eigen::VectorXd>(N_VGetArrayPointer(d.x), n));
   }
   CVodeGetNumSteps(d.mem, &out.steps);
