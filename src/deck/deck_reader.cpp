@@ -258,14 +258,14 @@ DeckText finish(Reader& r, const std::string& path, Diagnostics& diag, DeckFileK
 }  // namespace
 
 DeckText read_deck_text(const std::string& path, Diagnostics& diag, DeckFileKind kind) {
-  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
+  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false, {}};
   r.out.main_file = path;
   r.read_file(path, fs::path(path), 0, nullptr);
   return finish(r, path, diag, kind);
 }
 
 DeckText read_deck_string(const std::string& path, const std::string& bytes, Diagnostics& diag) {
-  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false};
+  Reader r{diag, {}, {}, {}, nullptr, {}, 0, false, {}};
   r.out.main_file = path;
   if (bytes.size() > kMaxDeckFileBytes) {
     diag.error(path, "cannot read deck file '" + path + "': larger than the limit for one deck file");
