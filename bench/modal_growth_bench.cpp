@@ -73,19 +73,11 @@ Setup& setup(int n) {
   return *s;
 }
 
+// A(psi) = [0 I; -M^-1 K  -M^-1 C] at the 72 azimuths, about the rest state.
 std::vector<Eigen::MatrixXd> state_matrices(const Setup& s) {
-  const int n = s.eq->size();
-  const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(s.eq->state_size());
   std::vector<Eigen::MatrixXd> A;
-  for (int j = 0; j < kAzimuths; ++j) {
-    const solve::BladeLinearization L = s.eq->linearize(z, z, z, 2 * M_PI * j / kAzimuths, s.flight);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(L.M);
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    a.topRightCorner(n, n).setIdentity();
-    a.bottomLeftCorner(n, n) = -lu.solve(L.K);
-    a.bottomRightCorner(n, n) = -lu.solve(L.C);
-    A.push_back(a);
-  }
+  for (int j = 0; j < kAzimuths; ++j) A.push_back(s.eq->linearize_state(x, x, 2 * M_PI * j / kAzimuths, s.flight).A);
   return A;
 }
 
