@@ -126,20 +126,11 @@ model::TrimSpec trim_spec() {
 // x' = A x + b with A = [0 I; -M^-1 K  -M^-1 C] and b = (0, M^-1 (K y + C y' + M y'' - R)).
 void linear_system(const solve::BladeEquations& eq, const solve::FlightState& f, const solve::PeriodicResponse& r,
                    std::vector<Eigen::MatrixXd>& A, std::vector<Eigen::VectorXd>& b) {
-  const int n = eq.size();
   A.clear(), b.clear();
   for (int j = 0; j < r.points(); ++j) {
-    const solve::BladeLinearization L =
-        eq.linearize(r.y.col(j), r.yd.col(j), r.ydd.col(j), r.psi[static_cast<size_t>(j)], f);
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(L.M);
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-    a.topRightCorner(n, n).setIdentity();
-    a.bottomLeftCorner(n, n) = -lu.solve(L.K);
-    a.bottomRightCorner(n, n) = -lu.solve(L.C);
-    A.push_back(a);
-    Eigen::VectorXd bj = Eigen::VectorXd::Zero(2 * n);
-    bj.tail(n) = lu.solve(L.K * r.y.col(j) + L.C * r.yd.col(j) + L.M * r.ydd.col(j) - L.residual);
-    b.push_back(bj);
+    const solve::StateLinearization s = eq.linearize_state(r.state(j), r.rate(j), r.psi[static_cast<size_t>(j)], f);
+    A.push_back(s.A);
+    b.push_back(s.b);
   }
 }
 
