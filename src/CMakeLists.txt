@@ -22,6 +22,7 @@ add_library(imra_core
   deck/plot_cards.cpp
   deck/forward_flight_cards.cpp
   deck/forward_flight_builder.cpp
+  deck/subcase_builder.cpp
   deck/plot_request_builder.cpp
   model/blade_properties.cpp
   model/rotor_model.cpp
@@ -61,6 +62,7 @@ add_library(imra_core
   report/basis_convergence_report.cpp
   report/results_json.cpp
   report/forward_flight_report.cpp
+  report/subcase_report.cpp
 )
 target_include_directories(imra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(imra_core PUBLIC imra_io imra_structure Eigen3::Eigen Ceres::ceres nlohmann_json::nlohmann_json

@@ -2,7 +2,9 @@
 
 #include "report/forward_flight_report.hpp"
 
+#include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <thread>
 
 #include "app/thread_count.hpp"
@@ -119,7 +121,28 @@ CaseResults solve_case(deck::Deck d, model::AnalysisCase ac, const Progress& pro
   if (root && ac.fan.requested) stage("fan plot: " + std::to_string(ac.fan.steps + 1) + " rotor speeds");
   if (root && ac.fan.requested)
     r.fan = fem::fan_plot(ac.rotor, ac.n_elements, ac.modes.pitch, ac.fan, ac.modes.n_print);
-  if (ac.forward.requested) {
+  if (ac.forward.requested && !ac.subcases.empty()) {
+    // SUBCASE cards: the whole forward-flight analysis once per subcase, on rank 0 (a distributed
+    // run splits sweep points, not subcases; the other ranks have nothing to do).
+    if (!root) {
+      r.analysis = std::move(ac);
+      return r;
+    }
+    for (const model::Subcase& sc : ac.subcases) {
+      const std::string name = "subcase " + std::to_string(sc.id) + " (" + sc.label + ")";
+      stage("forward flight, " + name);
+      model::AnalysisCase one = ac;
+      one.structure = sc.structure;
+      const std::clock_t cpu0 = std::clock();
+      const auto wall0 = std::chrono::steady_clock::now();
+      CaseResults::SubcaseResult sr{sc, solve::solve_forward_flight(one, one.rotor, r.modes, r.basis,
+                                                                    [&](const std::string& p) { stage(name + " " + p); }),
+                                    0.0, 0.0};
+      sr.cpu_seconds = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+      sr.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+      r.subcases.push_back(std::move(sr));
+    }
+  } else if (ac.forward.requested) {
     stage("forward flight");
     solve::PointBlock block;
     if (distributed && ac.forward.sweep) {
@@ -225,6 +248,14 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
       if (!p.ok()) err << "  " << p.label << ": " << p.status << "\n";
     if (rc == kExitOk) rc = kExitSolverFailure;
   }
+  for (const auto& sc : r.subcases)
+    if (!sc.forward.all_converged()) {
+      err << "imra: " << deck_path << ": subcase " << sc.subcase.id << " (" << sc.subcase.label
+          << "): some points did not converge (marked in the listing and results):\n";
+      for (const auto& p : sc.forward.points)
+        if (!p.ok()) err << "  " << p.label << ": " << p.status << "\n";
+      if (rc == kExitOk) rc = kExitSolverFailure;
+    }
   return rc;
 }
 

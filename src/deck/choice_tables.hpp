@@ -132,6 +132,20 @@ inline const ChoiceTable<model::StabilityRoute>& stability_route_choices() {
   return t;
 }
 
+// SUBCASE: the same choices as STRUCT PATH, SECTION WARPING and SHEAR (a blank field keeps the deck's).
+inline const ChoiceTable<model::StructuralPath>& subcase_path_choices() {
+  static const ChoiceTable<model::StructuralPath> t{"SUBCASE", "PATH", path_choices().entries};
+  return t;
+}
+inline const ChoiceTable<bool>& subcase_warping_choices() {
+  static const ChoiceTable<bool> t{"SUBCASE", "WARPING", section_warping_choices().entries};
+  return t;
+}
+inline const ChoiceTable<bool>& subcase_shear_table_choices() {
+  static const ChoiceTable<bool> t{"SUBCASE", "SHEAR", section_shear_table_choices().entries};
+  return t;
+}
+
 // Card, field and the texts of every table (for the test against the registry).
 struct ChoiceTableTexts {
   std::string_view card, field;
@@ -151,7 +165,8 @@ inline std::vector<ChoiceTableTexts> all_choice_tables() {
           texts_of(section_shear_table_choices()), texts_of(trim_kind_choices()),
           texts_of(trim_target_choices()),     texts_of(inflow_choices()),
           texts_of(response_method_choices()), texts_of(sweep_parameter_choices()),
-          texts_of(stability_route_choices())};
+          texts_of(stability_route_choices()), texts_of(subcase_path_choices()),
+          texts_of(subcase_warping_choices()), texts_of(subcase_shear_table_choices())};
 }
 
 }  // namespace imra::deck

@@ -108,6 +108,24 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                 real("START", D::None, "First value.").ge(-90).le(90),
                 real("END", D::None, "Last value.").ge(-90).le(90),
                 real("STEP", D::None, "Step.").gt(0).le(90)}});
+  r.push_back({"SUBCASE", "One configuration of the forward-flight analysis (NASTRAN-style subcase).",
+               "Each SUBCASE card is one configuration of the blade's structural model, solved in turn by the whole "
+               "forward-flight analysis (trim, periodic response, Floquet stability, and the SWEEP, if any, on every "
+               "subcase): a blank field keeps the deck's own value (STRUCT PATH; SECTION PLY, WARPING, SHEAR). "
+               "The modes, the tuning, the statics and the fan plot are solved once, with the deck's own cards "
+               "(the paper's Example III uses the Lambda = 0 modes for every ply angle). The listing and the results "
+               "file are organised by subcase (results member \"subcases\", doc/results-schema.md), and the TIPRESP "
+               "and DAMPING figures overlay the subcases, one curve each, labelled LABEL. IDs are unique; subcases run "
+               "in ID order. At most 20 subcases.",
+               CardKind::Data, true, 0,
+               {integer("ID", "Subcase number.").req().ge(1).le(999),
+                text("LABEL", "Subcase label (legend, listing, results).").req(),
+                choice("PATH", {"EXPLICIT", "SEMIIMP", "IMPLICIT"}, "Structural path (blank: the STRUCT card's)."),
+                real("PLY", D::Angle, "Ply angle of the inner side walls (blank: the SECTION card's; LAYUP COMP).")
+                    .ge(-90)
+                    .le(90),
+                choice("WARPING", {"NONE", "BILINEAR"}, "Cross-sectional warping (blank: the SECTION card's; BOX)."),
+                choice("SHEAR", {"LINEAR", "TABLE"}, "Shear law (blank: the SECTION card's; TABLE: SHEARTB cards).")}});
 }
 
 }  // namespace imra::deck

@@ -1,4 +1,5 @@
 #include "deck/model_builder.hpp"
+#include "deck/subcase_builder.hpp"
 #include "deck/choice_tables.hpp"
 #include "deck/letter_case.hpp"
 
@@ -262,6 +263,7 @@ std::optional<AnalysisCase> build_analysis_case(const Deck& deck, Diagnostics& d
   build_plot_requests(deck, ac, diag);
   build_structural_options(deck, nd, ac, diag);
   build_forward_flight(deck, nd, ac, diag);
+  build_subcases(deck, ac, diag);
   if (const Card* m = deck.first("MODES"); m && ac.modes.check && !ac.forward.stability.requested)
     diag.warning((*m)["CHECK"].where,
                  m->describe("CHECK") + " = YES checks the Floquet exponents; without a FLOQUET card there is "

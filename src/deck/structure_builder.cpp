@@ -1,6 +1,7 @@
 #include "deck/structure_builder.hpp"
 #include "deck/choice_tables.hpp"
 #include "deck/shear_table.hpp"
+#include "deck/subcase_builder.hpp"
 
 namespace imra::deck {
 
@@ -65,7 +66,7 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
       std::vector<std::pair<double, double>> t = shear_table_points(points, diag);
       if (!t.empty() && t.front().first == 0.0) t.erase(t.begin());  // the law starts at the origin
       s.shear_table = t;
-    } else if (!points.empty()) {
+    } else if (!points.empty() && !subcase_uses_shear_table(deck)) {
       diag.warning(points.front()->where, "SHEARTB cards are ignored unless SECTION SHEAR = TABLE", 7);
     }
   }

@@ -48,7 +48,19 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
   o.height = req.height;
   o.all_modes = req.all_modes;
   o.mode = req.mode;
-  const std::vector<ResultsCase> own{{&results, "", what}};
+  std::vector<ResultsCase> own{{&results, "", what}};
+  // A run with SUBCASE cards: TIPRESP and DAMPING overlay the subcases (one curve each, labelled by
+  // the subcase's LABEL); ROOTLOC draws the first subcase. Each subcase member carries its own
+  // "response", "stability" and "sweep" (doc/results-schema.md, "subcases").
+  const nlohmann::json* first_subcase = nullptr;
+  if (results.contains("subcases") && results["subcases"].is_array() && !results["subcases"].empty()) {
+    own.clear();
+    for (const auto& sc : results["subcases"]) {
+      const std::string label = sc.value("label", std::string("?"));
+      own.push_back({&sc, escape_markup(label), what + ", subcase " + std::to_string(sc.value("id", 0)) + " (" + label + ")"});
+    }
+    first_subcase = &results["subcases"][0];
+  }
   switch (*kind) {
     case Kind::Fan:
       job.figure = fan_diagram(results, o, what);
@@ -63,7 +75,8 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
       job.figure = damping_sweep(own, o, &job.notes);
       break;
     case Kind::RootLocus:
-      job.figure = root_locus(results, o, what, &job.notes);
+      job.figure = root_locus(first_subcase ? *first_subcase : results, o, first_subcase ? own.front().what : what,
+                              &job.notes);
       break;
     default:
       break;

@@ -7,6 +7,7 @@
 #include "model/plot_request.hpp"
 #include "model/rotor_model.hpp"
 #include "model/structural_options.hpp"
+#include "model/subcase.hpp"
 
 namespace imra::model {
 
@@ -60,6 +61,7 @@ struct AnalysisCase {
   StructuralOptions structure;
   std::vector<StaticLoadCase> statics;
   ForwardFlightCase forward;  // TRIM card: trim, periodic response, Floquet, sweep
+  std::vector<Subcase> subcases;  // SUBCASE cards, in ID order (empty: the deck is one configuration)
 };
 
 }  // namespace imra::model

@@ -30,6 +30,19 @@ struct CaseResults {
   std::vector<StaticCase> statics;
   std::optional<solve::ForwardFlightResults> forward;  // TRIM card
   std::optional<solve::BasisConvergence> basis_check;  // MODES CHECK YES (with FLOQUET)
+  // SUBCASE cards: the forward-flight analysis of every subcase, in ID order (`forward` is then empty).
+  struct SubcaseResult {
+    model::Subcase subcase;
+    solve::ForwardFlightResults forward;
+    double cpu_seconds = 0.0, wall_seconds = 0.0;  // the whole subcase (every point)
+  };
+  std::vector<SubcaseResult> subcases;
+  bool all_converged() const {
+    if (forward && !forward->all_converged()) return false;
+    for (const auto& s : subcases)
+      if (!s.forward.all_converged()) return false;
+    return true;
+  }
 };
 
 }  // namespace imra::report

@@ -205,6 +205,10 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     for (const auto& h : p.response.history)
       o << "  " << fmt::format("{:4d}", h.iteration) << "  " << fmt::format("{:12.4e}", h.residual) << "  " << fmt::format("{:12.4e}", h.correction)
         << "  " << h.note << "\n";
+    o << fmt::format("  time: {} iterations, {:.3f} s CPU per iteration ({:.3f} s wall); point {:.3f} s CPU, stability "
+                     "{:.3f} s CPU\n",
+                     p.timing.response_iterations, p.timing.cpu_per_iteration(), p.timing.wall_per_iteration(),
+                     p.timing.point_cpu, p.timing.stability_cpu);
     if (!p.ok() || p.tip.size() == 0) continue;
     const Eigen::MatrixXd c = tip_harmonics(p, 5);
     o << "  tip response harmonics (v/R, w/R, phi deg): value = c0 + sum (a_n cos n psi + b_n sin n psi)\n";
@@ -296,8 +300,18 @@ std::string forward_flight_summary(const solve::ForwardFlightResults& r) {
   return o.str();
 }
 
-void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const solve::ForwardFlightResults& r) {
-  const solve::FlightPoint* p = first_converged(r);
+nlohmann::json timing_json(const solve::FlightPoint& p) {
+  const auto& t = p.timing;
+  return {{"response_iterations", t.response_iterations}, {"response_cpu_s", t.response_cpu},
+          {"response_wall_s", t.response_wall},           {"cpu_s_per_iteration", t.cpu_per_iteration()},
+          {"wall_s_per_iteration", t.wall_per_iteration()}, {"stability_cpu_s", t.stability_cpu},
+          {"stability_wall_s", t.stability_wall},         {"point_cpu_s", t.point_cpu},
+          {"point_wall_s", t.point_wall}};
+}
+
+void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const solve::ForwardFlightResults& r,
+                         const solve::FlightPoint* response_point) {
+  const solve::FlightPoint* first = first_converged(r);
   const model::ForwardFlightCase& ff = ac.forward;
   if (!ff.aero.c81_file.empty()) j["airfoil_table"] = {{"path", ff.aero.c81_file}, {"sha256", ff.aero.c81_sha256}};
   auto trim_json = [&](const solve::FlightPoint& q) {
@@ -337,8 +351,9 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                           {"history", hist},
                           {"hub_loads", loads}};
   };
-  if (p) {
-    j["trim"] = trim_json(*p);
+  if (first) {
+    j["trim"] = trim_json(*first);
+    const solve::FlightPoint* p = response_point && response_point->ok() ? response_point : first;
     nlohmann::json resp;
     resp["method"] = p->response.method;
     resp["converged"] = p->response.converged;
@@ -374,12 +389,13 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                         {"max_difference", ck.max_difference}, {"reference", ck.reference},
                         {"relative_difference", ck.reference > 0 ? ck.max_difference / ck.reference : 0.0}});
     resp["cross_check"] = checks;
+    resp["timing"] = timing_json(*p);
     j["response"] = resp;
-    if (p->stability)
+    if (first->stability)
       j["stability"] = {{"converged", true},
-                        {"route", p->stability->route},
-                        {"exponents", exponents_json(*p->stability)},
-                        {"all", all_exponents_json(*p->stability)}};
+                        {"route", first->stability->route},
+                        {"exponents", exponents_json(*first->stability)},
+                        {"all", all_exponents_json(*first->stability)}};
   }
   if (r.sweep) {
     nlohmann::json pts = nlohmann::json::array();
@@ -389,6 +405,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
       if (q.ok()) e["trim"] = trim_json(q);
       e["exponents"] = q.stability ? exponents_json(*q.stability) : nlohmann::json::array();
       if (q.stability) e["all"] = all_exponents_json(*q.stability);
+      e["timing"] = timing_json(q);
       pts.push_back(e);
     }
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"label", sweep_label(r.sweep_parameter)}, {"points", pts}};

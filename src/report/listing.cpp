@@ -9,6 +9,7 @@
 #include "model/nondimensional_groups.hpp"
 #include "report/basis_convergence_report.hpp"
 #include "report/forward_flight_report.hpp"
+#include "report/subcase_report.hpp"
 #include "report/results_json.hpp"
 
 namespace imra::report {
@@ -172,6 +173,7 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
 
   int next = 10;
   if (r.forward) next = forward_flight_listing(o, r.analysis, *r.forward, next);
+  if (!r.subcases.empty()) next = subcase_listing(o, r, next);
   if (r.basis_check) next = basis_convergence_listing(o, *r.basis_check, next);
   heading(o, std::to_string(next) + ". DIAGNOSTICS");
   if (diag.all().empty()) o << "  none\n";
@@ -205,6 +207,7 @@ std::string run_summary(const CaseResults& r) {
   for (int b : r.basis) o << " " << r.modes.modes[static_cast<size_t>(b)].label;
   o << "\n";
   if (r.forward) o << forward_flight_summary(*r.forward);
+  o << subcase_summary(r);
   return o.str();
 }
 

@@ -3,6 +3,7 @@
 #include "report/basis_convergence_report.hpp"
 
 #include "report/forward_flight_report.hpp"
+#include "report/subcase_report.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,8 +138,9 @@ json results_json(const CaseResults& r) {
     j["statics"] = st;
   }
   if (r.forward) forward_flight_json(j, r.analysis, *r.forward);
+  if (!r.subcases.empty()) subcase_json(j, r);
   if (r.basis_check) j["basis_check"] = basis_convergence_json(*r.basis_check);
-  j["status"] = r.forward && !r.forward->all_converged() ? "some sweep points failed" : "ok";
+  j["status"] = !r.all_converged() ? "some sweep points failed" : "ok";
   return j;
 }
 

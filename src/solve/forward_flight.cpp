@@ -1,6 +1,8 @@
 #include "solve/forward_flight.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <ctime>
 #include <cmath>
 #include <sstream>
 #include <fmt/format.h>
@@ -77,6 +79,14 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
   }
   return start;
 }
+
+// CPU (std::clock: the process, all threads) and wall seconds since construction.
+struct Stopwatch {
+  std::clock_t cpu0 = std::clock();
+  std::chrono::steady_clock::time_point wall0 = std::chrono::steady_clock::now();
+  double cpu() const { return double(std::clock() - cpu0) / CLOCKS_PER_SEC; }
+  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); }
+};
 
 struct PointSetup {
   model::StructuralOptions structure;
@@ -167,6 +177,13 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     const PointSetup& ps = points[k];
     if (progress) progress("point " + std::to_string(k + 1) + "/" + std::to_string(points.size()) + " (" + labels[k] + ")");
     FlightPoint fp;
+    const Stopwatch point_clock;
+    // Every exit of this point's iteration pushes it through `finish` (the timing filled in).
+    auto finish = [&](FlightPoint&& q) {
+      q.timing.point_cpu = point_clock.cpu();
+      q.timing.point_wall = point_clock.wall();
+      out.points.push_back(std::move(q));
+    };
     fp.value = values[k];
     fp.label = labels[k];
     fp.advance_ratio = ps.mu;
@@ -194,13 +211,13 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     } catch (const std::exception& e) {
       fp.status = "trim failed";
       fp.failure = e.what();
-      out.points.push_back(std::move(fp));
+      finish(std::move(fp));
       continue;
     }
     if (!fp.trim.converged) {
       fp.status = "trim failed";
       fp.failure = "the trim did not converge:\n" + trim_history(fp.trim);
-      out.points.push_back(std::move(fp));
+      finish(std::move(fp));
       continue;
     }
     warm_c = fp.trim.coefficients;
@@ -214,7 +231,11 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       const model::ResponseSpec& rs = ff.response;
       PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
       for (int it = 0; it <= 8; ++it) {
+        const Stopwatch response_clock;
         fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par);
+        fp.timing.response_cpu += response_clock.cpu();
+        fp.timing.response_wall += response_clock.wall();
+        fp.timing.response_iterations += static_cast<int>(fp.response.history.size());
         if (!fp.response.converged) break;
         fp.loads = rotor_loads(eq, fp.response, fp.flight);
         const Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
@@ -235,7 +256,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       if (!fp.response.converged) {
         fp.status = "response failed";
         fp.failure = "the periodic response did not converge:\n" + response_history(fp.response);
-        out.points.push_back(std::move(fp));
+        finish(std::move(fp));
         continue;
       }
       if (ff.response.cross_check) {
@@ -256,7 +277,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     } catch (const std::exception& e) {
       fp.status = "response failed";
       fp.failure = e.what();
-      out.points.push_back(std::move(fp));
+      finish(std::move(fp));
       continue;
     }
 
@@ -269,7 +290,10 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         so.relative_tolerance = ff.stability.tolerance;
         so.route = ff.stability.route;
         so.parallel = &par;
+        const Stopwatch stability_clock;
         StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);
+        fp.timing.stability_cpu = stability_clock.cpu();
+        fp.timing.stability_wall = stability_clock.wall();
         if (!previous.empty()) s.modes = mode_exponents(s.all, eq.mode_labels(), &previous);
         previous = s.modes;
         fp.stability = std::move(s);
@@ -278,7 +302,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         fp.failure = e.what();
       }
     }
-    out.points.push_back(std::move(fp));
+    finish(std::move(fp));
   }
   return out;
 }

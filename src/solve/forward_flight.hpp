@@ -50,6 +50,17 @@ struct FlightPoint {
   RotorLoads loads;
   std::vector<CrossCheck> checks;
   std::optional<StabilityResult> stability;
+  // Timing (std::clock CPU time of the process, all threads, and wall time), seconds: the periodic
+  // response (every call of the deck's method, the trim corrections included) and its iteration
+  // count (quasilinearization: QL iterations), the Floquet stability, and the whole point.
+  struct Timing {
+    double response_cpu = 0, response_wall = 0;
+    int response_iterations = 0;
+    double stability_cpu = 0, stability_wall = 0;
+    double point_cpu = 0, point_wall = 0;
+    double cpu_per_iteration() const { return response_iterations ? response_cpu / response_iterations : 0.0; }
+    double wall_per_iteration() const { return response_iterations ? response_wall / response_iterations : 0.0; }
+  } timing;
   bool ok() const { return status == "converged"; }
 };
 

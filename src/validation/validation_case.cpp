@@ -67,8 +67,32 @@ ValidationCase read_validation_case(const std::string& dir) {
       } else if (key == "same") {
         k.kind = Check::Kind::Same;
         if (!(ss >> k.quantity >> k.other_deck)) fail("expected: same <quantity> <deck> <tolerance>");
+      } else if (key == "relchange" || key == "claim") {
+        const bool rel = key == "relchange";
+        k.kind = rel ? Check::Kind::RelChange : Check::Kind::Claim;
+        if (!(ss >> ref)) fail("expected: " + key + " <table>:<id> ...");
+        auto colon = ref.find(':');
+        if (colon == std::string::npos) fail("reference '" + ref + "' is not <table>:<id>");
+        k.table = ref.substr(0, colon);
+        k.id = ref.substr(colon + 1);
+        if (!rel && !(ss >> k.quantifier)) fail("expected: claim <table>:<id> <ALL|MOST|ANY> ...");
+        if (!rel && k.quantifier != "ALL" && k.quantifier != "MOST" && k.quantifier != "ANY")
+          fail("quantifier '" + k.quantifier + "' is not ALL, MOST or ANY");
+        if (!(ss >> tol)) fail("missing tolerance");
+        k.tolerance = parse_tolerance(tol);
+        if (rel && !(ss >> k.direction && (k.direction == "decrease" || k.direction == "increase")))
+          fail("expected: relchange <table>:<id> <tolerance> <decrease|increase> expect ...");
+        std::string word;
+        if (!(ss >> word >> k.expect) || word != "expect") fail("expected: ... expect <verdict> <quantities>");
+        if (rel ? (k.expect != "AGREE" && k.expect != "DISAGREE") : (k.expect != "HOLDS" && k.expect != "FAILS"))
+          fail("expected verdict '" + k.expect + "' is not " + (rel ? "AGREE or DISAGREE" : "HOLDS or FAILS"));
+        if (!(ss >> k.quantity)) fail("missing quantity");
+        ss >> k.other_quantity;
+        if (rel && k.other_quantity.empty()) fail("relchange needs two quantities");
+        c.checks.push_back(k);
+        continue;
       } else {
-        fail("unknown keyword '" + key + "' (title, labels, deck, check, same, rate)");
+        fail("unknown keyword '" + key + "' (title, labels, deck, check, same, rate, relchange, claim)");
       }
       if (!(ss >> tol)) fail("missing tolerance");
       k.tolerance = parse_tolerance(tol);

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "quantity_path.hpp"
@@ -131,6 +132,63 @@ int main(int argc, char** argv) {
         row.difference = c && r ? diff_text(*c, *r) : "-";
         row.source = "second deck " + k.other_deck + (k.other_quantity.empty() ? "" : ", " + k.other_quantity);
         row.verdict = c && r && within(*c, *r, k.tolerance) ? "PASS" : "FAIL";
+      } else if (k.kind == Check::Kind::RelChange) {
+        // A published relative change against IMRA's, with the verdict IMRA is known to give.
+        const ReferenceValue& rv = reference(k);
+        std::string why2;
+        auto a = lookup_quantity(main, k.quantity, why);
+        auto b = lookup_quantity(main, k.other_quantity, why2);
+        row.check = "relative change (" + k.direction + ") `" + k.quantity + "` -> `" + k.other_quantity + "`";
+        if (a && b && *a != 0.0) {
+          const double rc = k.direction == "decrease" ? 100.0 * (std::abs(*a) - std::abs(*b)) / std::abs(*a)
+                                                      : 100.0 * (std::abs(*b) - std::abs(*a)) / std::abs(*a);
+          const bool agree = std::isfinite(rc) && std::abs(rc - rv.value) <= k.tolerance.value * (k.tolerance.relative ? std::abs(rv.value) : 1.0);
+          row.computed = g(rc) + " % (" + g(*a) + " -> " + g(*b) + ")";
+          row.difference = g(rc - rv.value) + " points";
+          row.verdict = std::string(agree ? "AGREE" : "DISAGREE") + (agree == (k.expect == "AGREE") ? " (as expected)" : " (UNEXPECTED: FAIL)");
+        } else {
+          row.computed = "missing: " + (a ? why2 : why);
+          row.difference = "-";
+          row.verdict = "FAIL";
+        }
+        row.reference = g(rv.value) + " %";
+        row.source = k.table + ":" + k.id + (rv.note.empty() ? "" : " (" + rv.note + ")");
+      } else if (k.kind == Check::Kind::Claim) {
+        // A qualitative statement: the sign of a (or b - a) over the points a `[*]` runs over.
+        const ReferenceValue& rv = reference(k);
+        std::string why2;
+        const std::vector<std::string> as = expand_wildcard(main, k.quantity, why);
+        const std::vector<std::string> bs =
+            k.other_quantity.empty() ? std::vector<std::string>{} : expand_wildcard(main, k.other_quantity, why2);
+        const int want = rv.value > 0 ? 1 : rv.value < 0 ? -1 : 0;
+        int n = 0, ok = 0, missing = 0;
+        std::string values;
+        for (size_t i = 0; i < as.size(); ++i) {
+          auto a = lookup_quantity(main, as[i], why);
+          std::optional<double> b;
+          if (!k.other_quantity.empty()) {
+            if (i >= bs.size()) { ++missing; continue; }
+            b = lookup_quantity(main, bs[i], why2);
+            if (!b) { ++missing; continue; }
+          }
+          if (!a) { ++missing; continue; }
+          const double v = b ? *b - *a : *a;
+          const double scale = k.tolerance.relative ? std::abs(*a) : 1.0;
+          const bool holds = want == 0 ? std::abs(v) <= k.tolerance.value * scale
+                                       : (want > 0 ? v > 0 : v < 0);
+          ++n;
+          ok += holds ? 1 : 0;
+          values += (values.empty() ? "" : ", ") + g(v);
+        }
+        const bool holds = n > 0 && (k.quantifier == "ALL" ? ok == n : k.quantifier == "MOST" ? 2 * ok > n : ok > 0);
+        row.check = "claim " + k.id + " (" + k.quantifier + "): sign of `" +
+                    (k.other_quantity.empty() ? k.quantity : k.other_quantity + "` - `" + k.quantity) + "`";
+        row.computed = (n ? values : "no points: " + why) + (missing ? " (" + std::to_string(missing) + " points missing)" : "");
+        row.reference = want > 0 ? "> 0" : want < 0 ? "< 0" : "negligible";
+        row.difference = std::to_string(ok) + " of " + std::to_string(n) + " points";
+        row.verdict = n == 0 ? "FAIL" : std::string(holds ? "HOLDS" : "FAILS") +
+                                            (holds == (k.expect == "HOLDS") ? " (as expected)" : " (UNEXPECTED: FAIL)");
+        row.source = k.table + ":" + k.id + (rv.note.empty() ? "" : " (" + rv.note + ")");
       } else {
         const ReferenceValue& rv = reference(k);
         std::vector<double> err;
@@ -156,7 +214,7 @@ int main(int argc, char** argv) {
         row.source = k.table + ":" + k.id + " (exact value " + g(rv.value) + ")";
         row.verdict = decreasing && std::abs(last - k.expected_rate) <= k.tolerance.value ? "PASS" : "FAIL";
       }
-      all_pass = all_pass && row.verdict == "PASS";
+      all_pass = all_pass && (row.verdict == "PASS" || row.verdict.find("(as expected)") != std::string::npos);
       rows.push_back(row);
     }
   } catch (const std::exception& e) {

@@ -1,0 +1,180 @@
+#include "report/subcase_report.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <fmt/format.h>
+
+#include "report/forward_flight_report.hpp"
+#include "structure/section_model.hpp"
+#include "structure/warping.hpp"
+
+namespace imra::report {
+
+namespace {
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+void heading(std::ostringstream& o, const std::string& h) { o << "\n" << h << "\n" << std::string(h.size(), '=') << "\n"; }
+
+std::string configuration(const model::Subcase& s) {
+  const auto& so = s.structure;
+  std::string t = std::string(model::path_name(so.path)) + " path";
+  if (so.path == model::StructuralPath::FullyImplicit) {
+    const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
+    t += ", " + std::string(shapes[static_cast<int>(so.section.shape)]);
+    if (so.section.composite) t += fmt::format(", composite, ply {:.1f} deg", so.section.ply_angle * kDeg);
+    t += so.section.warping ? ", warping on" : ", no warping";
+    t += so.section.shear_table ? ", tabulated shear law" : ", linear shear law";
+  }
+  return t;
+}
+}  // namespace
+
+nlohmann::json calibrated_section_json(const model::RotorModel& rotor, const model::StructuralOptions& so, double x) {
+  if (so.path != model::StructuralPath::FullyImplicit) return nlohmann::json::object();
+  const model::SectionProperties p = rotor.blade.at(x);
+  const structure::StationStiffness k{p.ei_flap, p.ei_lag, p.gj};
+  const model::SectionChoice& c = so.section;
+  const double width = c.width_ratio * p.chord;
+  nlohmann::json j = {{"station_x", x}, {"chord", p.chord}};
+  structure::SectionModel s;
+  // The same calibration the structural operator does (structure/blade_structural_operator.cpp).
+  switch (c.shape) {
+    case model::SectionChoice::Shape::Rectangle:
+      s = structure::equivalent_rectangle(k, width, c.shear_table);
+      j["kind"] = "solid rectangle";
+      j["width_over_chord"] = c.width_ratio;
+      j["height_over_chord"] = c.width_ratio * std::sqrt(k.ei_flap / k.ei_lag);
+      break;
+    case model::SectionChoice::Shape::Ellipse:
+      s = structure::equivalent_ellipse(k, width);
+      j["kind"] = "solid ellipse";
+      j["width_over_chord"] = c.width_ratio;
+      j["height_over_chord"] = c.width_ratio * std::sqrt(k.ei_flap / k.ei_lag);
+      break;
+    case model::SectionChoice::Shape::Box: {
+      structure::BoxSpec b;
+      b.width = width;
+      b.t1 = c.t1_ratio * p.chord;
+      b.t2 = c.t2_ratio * p.chord;
+      b.isotropic = !c.composite;
+      b.lamina = {c.e1, c.e2, c.g12, c.nu12};
+      b.ply_angle = c.ply_angle;
+      b.warping = c.warping;
+      const structure::CalibratedBox cb = structure::composite_box(k, b);
+      s = cb.section;
+      j["kind"] = c.composite ? "composite thin-walled box" : "isotropic thin-walled box";
+      j["width_over_chord"] = cb.dimensions.c / p.chord;
+      j["height_over_chord"] = cb.dimensions.h / p.chord;
+      j["t1_over_chord"] = cb.dimensions.t1 / p.chord;
+      j["t2_over_chord"] = cb.dimensions.t2 / p.chord;
+      j["moduli_scale_axial"] = cb.scale_axial;
+      j["moduli_scale_shear"] = cb.scale_shear;
+      j["ply_angle_deg"] = c.ply_angle * kDeg;
+      // Eq. 63 (re-derived, structure/warping.hpp) on the box's wall mid-lines, whether or not warping is on.
+      j["eq63_beta"] = structure::thin_walled_box_warping_beta(cb.dimensions);
+      break;
+    }
+  }
+  j["warping"] = c.warping;
+  j["warping_beta"] = s.warping_beta();
+  j["shear_law"] = c.shear_table ? "tabulated" : "linear";
+  const structure::SectionStiffness st = s.stiffness();
+  j["stiffness"] = {{"ei_flap", st.ei_flap},         {"ei_lag", st.ei_lag},
+                    {"gj", st.gj},                   {"ea", st.ea},
+                    {"ei_lag_torsion", st.ei_lag_torsion}, {"ei_flap_torsion", st.ei_flap_torsion}};
+  j["station_stiffness"] = {{"ei_flap", k.ei_flap}, {"ei_lag", k.ei_lag}, {"gj", k.gj}};
+  return j;
+}
+
+int subcase_listing(std::ostringstream& o, const CaseResults& r, int n) {
+  const double root_x = 0.0;
+  for (const auto& sr : r.subcases) {
+    const model::Subcase& s = sr.subcase;
+    heading(o, std::to_string(n++) + ". SUBCASE " + std::to_string(s.id) + ": " + s.label + " (" + configuration(s) + ")");
+    const nlohmann::json sec = calibrated_section_json(r.analysis.rotor, s.structure, root_x);
+    if (sec.empty()) {
+      o << "  no section integrated on the " << model::path_name(s.structure.path) << " path\n";
+    } else {
+      o << "  calibrated section at the root station (x/R = 0), as integrated by the fully implicit path:\n";
+      o << "    " << sec["kind"].get<std::string>() << ", width " << fmt::format("{:.5f}", sec["width_over_chord"].get<double>())
+        << " chord, height " << fmt::format("{:.5f}", sec["height_over_chord"].get<double>()) << " chord";
+      if (sec.contains("t1_over_chord"))
+        o << ", walls t1 " << fmt::format("{:.4f}", sec["t1_over_chord"].get<double>()) << " t2 "
+          << fmt::format("{:.4f}", sec["t2_over_chord"].get<double>()) << " chord\n    moduli scaled: axial x "
+          << fmt::format("{:.6g}", sec["moduli_scale_axial"].get<double>()) << ", shear x "
+          << fmt::format("{:.6g}", sec["moduli_scale_shear"].get<double>()) << "; Eq. 63 beta = "
+          << fmt::format("{:.6f}", sec["eq63_beta"].get<double>());
+      o << "\n    warping " << (s.structure.section.warping ? "on" : "off") << ", beta used = "
+        << fmt::format("{:.6f}", sec["warping_beta"].get<double>()) << "; shear law " << sec["shear_law"].get<std::string>() << "\n";
+      const auto& st = sec["stiffness"];
+      const auto& k = sec["station_stiffness"];
+      o << "    stiffness integrated (nondimensional)   section          station          section/station\n";
+      for (const char* q : {"ei_flap", "ei_lag", "gj"})
+        o << fmt::format("    {:<36} {:14.6e}   {:14.6e}   {:.8f}\n", q, st[q].get<double>(), k[q].get<double>(),
+                         st[q].get<double>() / k[q].get<double>());
+      o << fmt::format("    {:<36} {:14.6e}\n    {:<36} {:14.6e}\n    {:<36} {:14.6e}\n", "ea", st["ea"].get<double>(),
+                       "ei_lag_torsion (coupling)", st["ei_lag_torsion"].get<double>(), "ei_flap_torsion (coupling)",
+                       st["ei_flap_torsion"].get<double>());
+    }
+    o << "  CPU time (std::clock, the process; wall in brackets), seconds:\n";
+    o << "    point            QL its   per iteration        response          stability          point\n";
+    for (const auto& p : sr.forward.points) {
+      const auto& t = p.timing;
+      o << fmt::format("    {:<16} {:6d}   {:7.3f} [{:7.3f}]   {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]\n",
+                       p.label.c_str(), t.response_iterations, t.cpu_per_iteration(), t.wall_per_iteration(),
+                       t.response_cpu, t.response_wall, t.stability_cpu, t.stability_wall, t.point_cpu, t.point_wall);
+    }
+    o << fmt::format("    subcase total: {:.3f} s CPU [{:.3f} s wall]\n", sr.cpu_seconds, sr.wall_seconds);
+    model::AnalysisCase one = r.analysis;
+    one.structure = s.structure;
+    n = forward_flight_listing(o, one, sr.forward, n);
+  }
+  return n;
+}
+
+std::string subcase_summary(const CaseResults& r) {
+  std::string out;
+  for (const auto& sr : r.subcases) {
+    out += "  subcase " + std::to_string(sr.subcase.id) + " (" + sr.subcase.label + "): " + configuration(sr.subcase) +
+           fmt::format(", {:.2f} s CPU\n", sr.cpu_seconds);
+    out += forward_flight_summary(sr.forward);
+  }
+  return out;
+}
+
+void subcase_json(nlohmann::json& j, const CaseResults& r) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& sr : r.subcases) {
+    const model::Subcase& s = sr.subcase;
+    const auto& c = s.structure.section;
+    nlohmann::json e = {{"id", s.id},
+                        {"label", s.label},
+                        {"case", s.label},
+                        {"path", model::path_name(s.structure.path)},
+                        {"ply_angle_deg", c.ply_angle * kDeg},
+                        {"warping", c.warping},
+                        {"shear_law", c.shear_table ? "tabulated" : "linear"},
+                        {"section", calibrated_section_json(r.analysis.rotor, s.structure, 0.0)},
+                        {"cpu_s", sr.cpu_seconds},
+                        {"wall_s", sr.wall_seconds}};
+    model::AnalysisCase one = r.analysis;
+    one.structure = s.structure;
+    // "response": the last converged point's (with a sweep: the highest value, e.g. Fig. 2's mu = 0.4).
+    const solve::FlightPoint* last = nullptr;
+    for (const auto& p : sr.forward.points)
+      if (p.ok()) last = &p;
+    forward_flight_json(e, one, sr.forward, last);
+    nlohmann::json timing = nlohmann::json::array();
+    for (const auto& p : sr.forward.points) {
+      nlohmann::json t = timing_json(p);
+      t["label"] = p.label;
+      timing.push_back(t);
+    }
+    e["timing"] = timing;
+    e["status"] = sr.forward.all_converged() ? "ok" : "some points failed";
+    a.push_back(e);
+  }
+  j["subcases"] = a;
+}
+
+}  // namespace imra::report
