@@ -18,7 +18,7 @@ CMAKE_FLAGS = -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
               -DCMAKE_INSTALL_PREFIX=$(PREFIX) \
               -DCMAKE_CXX_FLAGS="$(CXXFLAGS_EXTRA)"
 
-.PHONY: all setup configure build run test quick validate bench docs install clean print-config sanitize fuzz fuzz-smoke
+.PHONY: all setup configure build run test quick validate paper bench docs install clean print-config sanitize fuzz fuzz-smoke
 
 all: build
 
@@ -38,16 +38,22 @@ build: $(BUILD_DIR)/CMakeCache.txt
 run: build
 	$(BUILD_DIR)/bin/imra run $(DECK) -o $(OUT_DIR)
 
-# Command 2 of the README: the whole suite through CTest.
+# Command 2 of the README: the whole suite through CTest (the long sweeps of the seed paper's
+# examples, label `paper`, are `make paper`).
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -LE paper
 
 # The quick subset (CTest label `quick`, under a minute).
 quick: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L quick
 
 validate: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L validation
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L validation -LE paper
+
+# The seed paper's four examples and their comparison report build/validation/PAPER.md
+# (CTest label `paper`; doc/theory/paper-examples.md).
+paper: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) -L paper
 
 bench: build
 	cmake --build $(BUILD_DIR) -j $(JOBS) --target benchmarks

@@ -63,3 +63,20 @@ imra_test(NAME validation.report LABELS validation report TIMEOUT 60 DEPENDS ${I
           COMMAND ${CMAKE_COMMAND} -DOUT=${IMRA_VALIDATION_OUT} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
                   -P ${CMAKE_CURRENT_SOURCE_DIR}/make_report.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/figures.cmake)
+
+# The seed paper's examples (issue 13): the cases validation/cases/paper_* carry the label `paper`
+# (long sweeps: left out of `make test`, run by `make paper`), and validation.paper_report gathers
+# them, the figures of validation/paper/*.spec and the CPU-time table into validation/PAPER.md
+# (tools/paper_report.py; doc/theory/paper-examples.md explains every difference).
+set(IMRA_PAPER_TESTS "")
+foreach(t ${IMRA_CASE_TESTS})
+  if(t MATCHES "^validation\\.paper_")
+    list(APPEND IMRA_PAPER_TESTS ${t})
+  endif()
+endforeach()
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_Interpreter_FOUND AND TARGET imra_figures)
+  imra_test(NAME validation.paper_report LABELS paper report TIMEOUT 300 DEPENDS ${IMRA_PAPER_TESTS}
+            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/paper_report.py --imra $<TARGET_FILE:imra>
+                    --src ${CMAKE_SOURCE_DIR} --out ${IMRA_VALIDATION_OUT})
+endif()
