@@ -55,7 +55,7 @@ void build_subcases(const Deck& deck, model::AnalysisCase& ac, Diagnostics& diag
       if (sweep_path) fail("PATH", "cannot be set when the SWEEP is over PATH");
     }
     if (c->has("PLY")) {
-      s.ply_angle = c->real("PLY") * M_PI / 180.0;
+      s.ply_angle = c->real("PLY");  // radians already (an Angle field)
       if (!(s.shape == model::SectionChoice::Shape::Box && s.composite))
         fail("PLY", "needs SECTION SHAPE = BOX, LAYUP = COMP");
       if (sweep_ply) fail("PLY", "cannot be set when the SWEEP is over PLY");

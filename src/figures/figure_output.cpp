@@ -48,19 +48,10 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
   o.height = req.height;
   o.all_modes = req.all_modes;
   o.mode = req.mode;
-  std::vector<ResultsCase> own{{&results, "", what}};
   // A run with SUBCASE cards: TIPRESP and DAMPING overlay the subcases (one curve each, labelled by
-  // the subcase's LABEL); ROOTLOC draws the first subcase. Each subcase member carries its own
-  // "response", "stability" and "sweep" (doc/results-schema.md, "subcases").
-  const nlohmann::json* first_subcase = nullptr;
-  if (results.contains("subcases") && results["subcases"].is_array() && !results["subcases"].empty()) {
-    own.clear();
-    for (const auto& sc : results["subcases"]) {
-      const std::string label = sc.value("label", std::string("?"));
-      own.push_back({&sc, escape_markup(label), what + ", subcase " + std::to_string(sc.value("id", 0)) + " (" + label + ")"});
-    }
-    first_subcase = &results["subcases"][0];
-  }
+  // the subcase's LABEL); ROOTLOC draws the first subcase (doc/results-schema.md, "subcases").
+  const std::vector<ResultsCase> own = subcase_cases(results, "", what);
+  const nlohmann::json* first_subcase = own.front().results != &results ? own.front().results : nullptr;
   switch (*kind) {
     case Kind::Fan:
       job.figure = fan_diagram(results, o, what);

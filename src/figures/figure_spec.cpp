@@ -279,7 +279,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
     const std::string results_name = results_names.empty() ? std::string() : results_names.front();
     std::vector<ResultsCase> cases;
     for (size_t i = 0; i < results_list.size(); ++i)
-      cases.push_back({&results_list[i], results_labels[i], results_names[i]});
+      for (const ResultsCase& c : subcase_cases(results_list[i], results_labels[i], results_names[i])) cases.push_back(c);
     if (needs_results(kind)) {
       prov = provenance_of(results, results_name);
       // The other results files of an overlay: deck-2, deck-2-sha256, ...

@@ -211,3 +211,20 @@ std::string not_drawn_line(const std::vector<std::string>& notes) {
 }
 
 }  // namespace imra::figures
+
+namespace imra::figures {
+
+std::vector<ResultsCase> subcase_cases(const nlohmann::json& results, const std::string& label, const std::string& what) {
+  if (!results.is_object() || !results.contains("subcases") || !results["subcases"].is_array() ||
+      results["subcases"].empty())
+    return {{&results, label, what}};
+  std::vector<ResultsCase> out;
+  for (const auto& sc : results["subcases"]) {
+    const std::string sl = escape_markup(sc.value("label", std::string("?")));
+    out.push_back({&sc, label.empty() ? sl : label + " " + sl,
+                   what + ", subcase " + std::to_string(sc.value("id", 0)) + " (" + sc.value("label", std::string("?")) + ")"});
+  }
+  return out;
+}
+
+}  // namespace imra::figures

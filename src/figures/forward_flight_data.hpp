@@ -84,6 +84,11 @@ struct ResultsCase {
   std::string what = "results";
 };
 
+// One results file as the cases of an overlay: a run with SUBCASE cards gives one case per member
+// of "subcases" (its label: `label` then the subcase's LABEL, or the LABEL alone), any other run
+// itself. The cases point into `results`.
+std::vector<ResultsCase> subcase_cases(const nlohmann::json& results, const std::string& label, const std::string& what);
+
 // The legend labels: the LABEL given, else the results' case name (the file
 // stem when two cases have the same name), escaped for the markup.
 std::vector<std::string> case_labels(const std::vector<ResultsCase>& cases);

@@ -108,7 +108,8 @@ int subcase_listing(std::ostringstream& o, const CaseResults& r, int n) {
         << fmt::format("{:.6f}", sec["warping_beta"].get<double>()) << "; shear law " << sec["shear_law"].get<std::string>() << "\n";
       const auto& st = sec["stiffness"];
       const auto& k = sec["station_stiffness"];
-      o << "    stiffness integrated (nondimensional)   section          station          section/station\n";
+      o << "    linear-theory stiffness of the section (warping term not included), nondimensional:\n"
+         "                                         section          station          section/station\n";
       for (const char* q : {"ei_flap", "ei_lag", "gj"})
         o << fmt::format("    {:<36} {:14.6e}   {:14.6e}   {:.8f}\n", q, st[q].get<double>(), k[q].get<double>(),
                          st[q].get<double>() / k[q].get<double>());
