@@ -108,6 +108,14 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                 real("START", D::None, "First value.").ge(-90).le(90),
                 real("END", D::None, "Last value.").ge(-90).le(90),
                 real("STEP", D::None, "Step.").gt(0).le(90)}});
+  r.push_back({"CPUTIME", "CPU time of the forward-flight analysis in the listing and the results.",
+               "REPORT YES writes the CPU time (std::clock of the process, all threads) and the wall time of the periodic "
+               "response, per quasilinearization iteration and per point, of the Floquet stability and of each subcase, "
+               "in the listing (section PERIODIC RESPONSE, and a table per SUBCASE) and in the results (members "
+               "\"timing\", \"cpu_s\", \"wall_s\"). Without the card (or with NO) no time is written: times differ "
+               "from run to run, and the listing and the results are otherwise the same bytes for the same deck.",
+               CardKind::Data, false, 0,
+               {choice("REPORT", {"YES", "NO"}, "Write the CPU times.").def("YES")}});
   r.push_back({"SUBCASE", "One configuration of the forward-flight analysis (NASTRAN-style subcase).",
                "Each SUBCASE card is one configuration of the blade's structural model, solved in turn by the whole "
                "forward-flight analysis (trim, periodic response, Floquet stability, and the SWEEP, if any, on every "

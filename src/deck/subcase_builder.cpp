@@ -16,6 +16,7 @@ bool subcase_uses_shear_table(const Deck& deck) {
 }
 
 void build_subcases(const Deck& deck, model::AnalysisCase& ac, Diagnostics& diag) {
+  if (const Card* t = deck.first("CPUTIME")) ac.report_timing = t->text("REPORT") == "YES";
   auto cards = deck.all("SUBCASE");
   if (cards.empty()) return;
   if (!ac.forward.requested) {

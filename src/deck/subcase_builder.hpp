@@ -1,5 +1,5 @@
 #pragma once
-// SUBCASE cards -> the analysis case's subcases: the deck's structural options with
+// SUBCASE and CPUTIME cards -> the analysis case's subcases and its timing request: the deck's structural options with
 // each subcase's fields set, with the cross-card checks (doc/deck-reference.md, SUBCASE).
 #include "deck/deck_checker.hpp"
 #include "model/analysis_case.hpp"

@@ -61,7 +61,8 @@ struct AnalysisCase {
   StructuralOptions structure;
   std::vector<StaticLoadCase> statics;
   ForwardFlightCase forward;  // TRIM card: trim, periodic response, Floquet, sweep
-  std::vector<Subcase> subcases;  // SUBCASE cards, in ID order (empty: the deck is one configuration)
+  std::vector<Subcase> subcases;
+  bool report_timing = false;     // CPUTIME card: CPU times in the listing and the results  // SUBCASE cards, in ID order (empty: the deck is one configuration)
 };
 
 }  // namespace imra::model

@@ -205,7 +205,8 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     for (const auto& h : p.response.history)
       o << "  " << fmt::format("{:4d}", h.iteration) << "  " << fmt::format("{:12.4e}", h.residual) << "  " << fmt::format("{:12.4e}", h.correction)
         << "  " << h.note << "\n";
-    o << fmt::format("  time: {} iterations, {:.3f} s CPU per iteration ({:.3f} s wall); point {:.3f} s CPU, stability "
+    if (ac.report_timing)
+      o << fmt::format("  time: {} iterations, {:.3f} s CPU per iteration ({:.3f} s wall); point {:.3f} s CPU, stability "
                      "{:.3f} s CPU\n",
                      p.timing.response_iterations, p.timing.cpu_per_iteration(), p.timing.wall_per_iteration(),
                      p.timing.point_cpu, p.timing.stability_cpu);
@@ -389,7 +390,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                         {"max_difference", ck.max_difference}, {"reference", ck.reference},
                         {"relative_difference", ck.reference > 0 ? ck.max_difference / ck.reference : 0.0}});
     resp["cross_check"] = checks;
-    resp["timing"] = timing_json(*p);
+    if (ac.report_timing) resp["timing"] = timing_json(*p);
     j["response"] = resp;
     if (first->stability)
       j["stability"] = {{"converged", true},
@@ -405,7 +406,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
       if (q.ok()) e["trim"] = trim_json(q);
       e["exponents"] = q.stability ? exponents_json(*q.stability) : nlohmann::json::array();
       if (q.stability) e["all"] = all_exponents_json(*q.stability);
-      e["timing"] = timing_json(q);
+      if (ac.report_timing) e["timing"] = timing_json(q);
       pts.push_back(e);
     }
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"label", sweep_label(r.sweep_parameter)}, {"points", pts}};

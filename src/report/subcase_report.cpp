@@ -117,15 +117,17 @@ int subcase_listing(std::ostringstream& o, const CaseResults& r, int n) {
                        "ei_lag_torsion (coupling)", st["ei_lag_torsion"].get<double>(), "ei_flap_torsion (coupling)",
                        st["ei_flap_torsion"].get<double>());
     }
-    o << "  CPU time (std::clock, the process; wall in brackets), seconds:\n";
-    o << "    point            QL its   per iteration        response          stability          point\n";
-    for (const auto& p : sr.forward.points) {
-      const auto& t = p.timing;
-      o << fmt::format("    {:<16} {:6d}   {:7.3f} [{:7.3f}]   {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]\n",
-                       p.label.c_str(), t.response_iterations, t.cpu_per_iteration(), t.wall_per_iteration(),
-                       t.response_cpu, t.response_wall, t.stability_cpu, t.stability_wall, t.point_cpu, t.point_wall);
+    if (r.analysis.report_timing) {
+      o << "  CPU time (std::clock, the process; wall in brackets), seconds:\n";
+      o << "    point            QL its   per iteration        response          stability          point\n";
+      for (const auto& p : sr.forward.points) {
+        const auto& t = p.timing;
+        o << fmt::format("    {:<16} {:6d}   {:7.3f} [{:7.3f}]   {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]  {:7.3f} [{:7.3f}]\n",
+                         p.label.c_str(), t.response_iterations, t.cpu_per_iteration(), t.wall_per_iteration(),
+                         t.response_cpu, t.response_wall, t.stability_cpu, t.stability_wall, t.point_cpu, t.point_wall);
+      }
+      o << fmt::format("    subcase total: {:.3f} s CPU [{:.3f} s wall]\n", sr.cpu_seconds, sr.wall_seconds);
     }
-    o << fmt::format("    subcase total: {:.3f} s CPU [{:.3f} s wall]\n", sr.cpu_seconds, sr.wall_seconds);
     model::AnalysisCase one = r.analysis;
     one.structure = s.structure;
     n = forward_flight_listing(o, one, sr.forward, n);
@@ -137,7 +139,7 @@ std::string subcase_summary(const CaseResults& r) {
   std::string out;
   for (const auto& sr : r.subcases) {
     out += "  subcase " + std::to_string(sr.subcase.id) + " (" + sr.subcase.label + "): " + configuration(sr.subcase) +
-           fmt::format(", {:.2f} s CPU\n", sr.cpu_seconds);
+           (r.analysis.report_timing ? fmt::format(", {:.2f} s CPU", sr.cpu_seconds) : std::string()) + "\n";
     out += forward_flight_summary(sr.forward);
   }
   return out;
@@ -155,9 +157,8 @@ void subcase_json(nlohmann::json& j, const CaseResults& r) {
                         {"ply_angle_deg", c.ply_angle * kDeg},
                         {"warping", c.warping},
                         {"shear_law", c.shear_table ? "tabulated" : "linear"},
-                        {"section", calibrated_section_json(r.analysis.rotor, s.structure, 0.0)},
-                        {"cpu_s", sr.cpu_seconds},
-                        {"wall_s", sr.wall_seconds}};
+                        {"section", calibrated_section_json(r.analysis.rotor, s.structure, 0.0)}};
+    if (r.analysis.report_timing) e["cpu_s"] = sr.cpu_seconds, e["wall_s"] = sr.wall_seconds;
     model::AnalysisCase one = r.analysis;
     one.structure = s.structure;
     // "response": the last converged point's (with a sweep: the highest value, e.g. Fig. 2's mu = 0.4).
@@ -165,13 +166,15 @@ void subcase_json(nlohmann::json& j, const CaseResults& r) {
     for (const auto& p : sr.forward.points)
       if (p.ok()) last = &p;
     forward_flight_json(e, one, sr.forward, last);
-    nlohmann::json timing = nlohmann::json::array();
-    for (const auto& p : sr.forward.points) {
-      nlohmann::json t = timing_json(p);
-      t["label"] = p.label;
-      timing.push_back(t);
+    if (r.analysis.report_timing) {
+      nlohmann::json timing = nlohmann::json::array();
+      for (const auto& p : sr.forward.points) {
+        nlohmann::json t = timing_json(p);
+        t["label"] = p.label;
+        timing.push_back(t);
+      }
+      e["timing"] = timing;
     }
-    e["timing"] = timing;
     e["status"] = sr.forward.all_converged() ? "ok" : "some points failed";
     a.push_back(e);
   }
