@@ -183,7 +183,7 @@ def main():
         for i in range(3):
             a_, b_ = exponent(s_lin, i, mode), exponent(s_tab, i, mode)
             ch.append(fmt(100 * (abs(b_) - abs(a_)) / abs(a_) if a_ and b_ else None, "{:+.4f}"))
-        md.append("| %s (%s) | %s | %s | %.2f | %s |" % (row, t2[row + "_LIN"][1].replace(" linear law", ""),
+        md.append("| %s: %s | %s | %s | %.2f | %s |" % (row, t2[row + "_LIN"][1].replace(" linear law", ""),
                                                      t2[row + "_LIN"][0], t2[row + "_NONLIN"][0],
                                                      t2[row + "_CHANGE"][0], " / ".join(ch) + ("" if row in ("LAG1", "LAG2", "TORS1", "FLAP1") else " (IMRA %s; not compared)" % mode)))
     md.append("")
