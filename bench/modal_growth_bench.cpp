@@ -9,8 +9,11 @@
 // and per-column work is timed, whose growth with n decides the cost of a converged basis.
 //   BM_Linearization/<n>       one BladeEquations::linearize (R, K, C, M, hub Jacobian)
 //   BM_StateMatrices72/<n>     72 linearizations and A = [0 I; -M^-1 K  -M^-1 C]
-//   BM_TransitionMatrix/<n>    Phi(2 pi) of the interpolated A (2n CVODE columns, 2 threads, rtol 1e-11), BDF
-//   BM_TransitionMatrixAdams/<n>  the same with CVODE's Adams method; counter dphi = max |Phi - Phi_BDF|
+//   BM_TransitionMatrixColumns/<n>  Phi(2 pi) of the interpolated A column by column (2n CVODE
+//                              instances, Adams + Newton, 2 threads, rtol 1e-11): the session-4 integrator
+//   BM_TransitionMatrix/<n>    the same in two column blocks (matrix ODEs, Adams + functional
+//                              iteration): today's integrator; counter dphi = max |Phi - Phi_columns|
+// With IMRA_BENCH_REFERENCE set, counter err = max |Phi - Phi_ref|, Phi_ref column by column at rtol 1e-13.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -100,46 +103,46 @@ void bm_state_matrices(benchmark::State& state) {
   state.counters["modes"] = s.eq->size();
 }
 
-Eigen::MatrixXd monodromy(const Setup& s, const solve::PeriodicInterpolant& interp, bool stiff, long* steps,
-                          double rtol = 1e-11) {
+Eigen::MatrixXd monodromy(const Setup& s, const solve::PeriodicInterpolant& interp, const solve::TransitionLayout& layout,
+                          long* steps, double rtol = 1e-11) {
   solve::OdeOptions o;
   o.relative_tolerance = rtol;
   o.absolute_tolerance = rtol * 1e-2;
-  o.stiff = stiff;
   const solve::TransitionHistory h = solve::transition_history(
-      [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o, 2);
+      [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o, 2, layout);
   if (steps) *steps = h.steps;
   return h.phi.front();
 }
 
-// stiff: CVODE's BDF (the solvers' default); otherwise Adams. Counter dphi: max |Phi - Phi_BDF|.
-void bm_transition(benchmark::State& state, bool stiff) {
+solve::TransitionLayout column_by_column(const Setup& s) { return {.column_blocks = 2 * s.eq->size(), .newton = true}; }
+
+void bm_transition(benchmark::State& state, bool columns) {
   Setup& s = setup(static_cast<int>(state.range(0)));
   if (s.A.empty()) s.A = state_matrices(s);
   const solve::PeriodicInterpolant interp(s.A);
+  const solve::TransitionLayout layout = columns ? column_by_column(s) : solve::TransitionLayout{};
   long steps = 0;
   Eigen::MatrixXd phi;
   for (auto _ : state) {
-    phi = monodromy(s, interp, stiff, &steps);
+    phi = monodromy(s, interp, layout, &steps, std::getenv("RTOL") ? std::atof(std::getenv("RTOL")) : 1e-11);
     benchmark::DoNotOptimize(phi.data());
   }
   state.counters["modes"] = s.eq->size();
   state.counters["cvode_steps"] = static_cast<double>(steps);
-  if (!stiff) state.counters["dphi"] = (phi - monodromy(s, interp, true, nullptr)).cwiseAbs().maxCoeff();
-  // Error against a reference 100 times tighter (Adams, rtol 1e-13): which method is nearer.
+  if (!columns) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
   if (std::getenv("IMRA_BENCH_REFERENCE"))
-    state.counters["err"] = (phi - monodromy(s, interp, false, nullptr, 1e-13)).cwiseAbs().maxCoeff();
+    state.counters["err"] = (phi - monodromy(s, interp, column_by_column(s), nullptr, 1e-13)).cwiseAbs().maxCoeff();
 }
-void bm_transition_bdf(benchmark::State& state) { bm_transition(state, true); }
-void bm_transition_adams(benchmark::State& state) { bm_transition(state, false); }
+void bm_transition_columns(benchmark::State& state) { bm_transition(state, true); }
+void bm_transition_blocks(benchmark::State& state) { bm_transition(state, false); }
 
 }  // namespace
 }  // namespace imra
 
 BENCHMARK(imra::bm_linearization)->Name("BM_Linearization")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond);
 BENCHMARK(imra::bm_state_matrices)->Name("BM_StateMatrices72")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK(imra::bm_transition_bdf)->Name("BM_TransitionMatrix")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)
+BENCHMARK(imra::bm_transition_columns)->Name("BM_TransitionMatrixColumns")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)
     ->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
-BENCHMARK(imra::bm_transition_adams)->Name("BM_TransitionMatrixAdams")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
+BENCHMARK(imra::bm_transition_blocks)->Name("BM_TransitionMatrix")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
     ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK_MAIN();

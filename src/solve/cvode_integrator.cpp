@@ -4,6 +4,7 @@
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
@@ -28,6 +29,7 @@ struct CvodeIntegrator::Impl {
   N_Vector x = nullptr;
   SUNMatrix J = nullptr;
   SUNLinearSolver LS = nullptr;
+  SUNNonlinearSolver NLS = nullptr;  // functional iteration (OdeOptions::fixed_point)
   void* mem = nullptr;
   bool initialised = false;
   // Work space of the callbacks.
@@ -40,6 +42,7 @@ struct CvodeIntegrator::Impl {
     if (J) SUNMatDestroy(J);
     if (x) N_VDestroy(x);
     if (mem) CVodeFree(&mem);
+    if (NLS) SUNNonlinSolFree(NLS);
     if (ctx) SUNContext_Free(&ctx);
   }
 
@@ -74,12 +77,18 @@ CvodeIntegrator::CvodeIntegrator(const OdeProblem& p, const OdeOptions& o) : imp
   if (SUNContext_Create(nullptr, &d.ctx) != 0) throw SolverError("SUNContext_Create failed");
   d.x = N_VNew_Serial(n, d.ctx);
   d.mem = CVodeCreate(o.stiff ? CV_BDF : CV_ADAMS, d.ctx);
-  d.J = SUNDenseMatrix(n, n, d.ctx);
-  d.LS = SUNLinSol_Dense(d.x, d.J, d.ctx);
-  if (!d.x || !d.mem || !d.J || !d.LS) throw SolverError("CVODE setup failed: out of memory");
+  if (o.fixed_point && o.stiff) throw SolverError("CVODE setup: functional iteration is for Adams (non-stiff) only");
+  if (o.fixed_point) {
+    d.NLS = SUNNonlinSol_FixedPoint(d.x, 0, d.ctx);
+    if (!d.x || !d.mem || !d.NLS) throw SolverError("CVODE setup failed: out of memory");
+  } else {
+    d.J = SUNDenseMatrix(n, n, d.ctx);
+    d.LS = SUNLinSol_Dense(d.x, d.J, d.ctx);
+    if (!d.x || !d.mem || !d.J || !d.LS) throw SolverError("CVODE setup failed: out of memory");
+    d.Jw.resize(n, n);
+  }
   d.xw.resize(n);
   d.dxw.resize(n);
-  d.Jw.resize(n, n);
 }
 
 CvodeIntegrator::~CvodeIntegrator() = default;
@@ -93,8 +102,12 @@ OdeSolution CvodeIntegrator::integrate(double t0, const Eigen::VectorXd& x0, con
     flag = CVodeInit(d.mem, Impl::rhs, t0, d.x);
     if (flag == CV_SUCCESS) flag = CVodeSStolerances(d.mem, d.o.relative_tolerance, d.o.absolute_tolerance);
     if (flag == CV_SUCCESS) flag = CVodeSetUserData(d.mem, &d);
-    if (flag == CV_SUCCESS) flag = CVodeSetLinearSolver(d.mem, d.LS, d.J);
-    if (flag == CV_SUCCESS && d.p->jacobian) flag = CVodeSetJacFn(d.mem, Impl::jac);
+    if (d.NLS) {
+      if (flag == CV_SUCCESS) flag = CVodeSetNonlinearSolver(d.mem, d.NLS);
+    } else {
+      if (flag == CV_SUCCESS) flag = CVodeSetLinearSolver(d.mem, d.LS, d.J);
+      if (flag == CV_SUCCESS && d.p->jacobian) flag = CVodeSetJacFn(d.mem, Impl::jac);
+    }
     if (flag == CV_SUCCESS) flag = CVodeSetMaxNumSteps(d.mem, d.o.max_steps);
     d.initialised = flag == CV_SUCCESS;
   } else {

@@ -3,7 +3,9 @@
 // the dense matrix and linear solver and the integrator memory are owned and
 // freed together). An initial-value problem x' = f(t, x), BDF with a dense
 // Newton solver and the caller's Jacobian (or difference quotients without
-// one), or Adams for non-stiff problems, with the solution at requested output
+// one), or Adams for non-stiff problems (with the same Newton solver, or with
+// functional iteration: no Jacobian and no linear algebra, for large non-stiff
+// systems such as a whole transition matrix), with the solution at requested output
 // times. Used by the time integration of the nonlinear blade equations and by
 // the transition-matrix integrator (solve/transition_matrix.hpp) that the
 // linear periodic solver and Floquet share.
@@ -28,6 +30,9 @@ struct OdeOptions {
   double absolute_tolerance = 1e-12;
   long max_steps = 500000;
   bool stiff = true;  // BDF + Newton; false: Adams + Newton
+  // Adams only: functional (fixed-point) iteration instead of Newton; no Jacobian is used
+  // and no matrix is stored (doc/theory/floquet.md, "Integrator").
+  bool fixed_point = false;
 };
 
 struct OdeSolution {

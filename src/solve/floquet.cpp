@@ -10,8 +10,8 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   ode.relative_tolerance = o.relative_tolerance;
   ode.absolute_tolerance = o.absolute_tolerance;
   ode.max_steps = o.max_steps;
-  // Adams, not BDF: Phi' = A Phi is oscillatory and not stiff (doc/theory/floquet.md, "Integrator").
-  ode.stiff = false;
+  // transition_history integrates by Adams, not BDF: Phi' = A Phi is oscillatory and not stiff
+  // (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
     h = transition_history(A, n, {o.period}, ode, o.threads);

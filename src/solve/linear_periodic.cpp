@@ -20,13 +20,11 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   std::vector<double> times;
   for (int j = 1; j <= N; ++j) times.push_back(kTwoPi * j / N);
 
-  // [Phi | x_p] at every output azimuth, by Adams: the system is oscillatory and not stiff
-  // (doc/theory/floquet.md, "Integrator").
-  OdeOptions adams = o;
-  adams.stiff = false;
+  // [Phi | x_p] at every output azimuth, by Adams in column blocks: the system is oscillatory
+  // and not stiff (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
-    h = transition_history([&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, n + 1, times, adams,
+    h = transition_history([&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, n + 1, times, o,
                            threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("linear periodic solution: ") + e.what());

@@ -63,27 +63,59 @@ TEST(TransitionMatrix, OscillatorMatchesClosedForm) {
   }
 }
 
-// Parallel columns give the same numbers as one thread, bit for bit.
-TEST(TransitionMatrix, ThreadsDoNotChangeTheResult) {
-  const PeriodicMatrix A = [](double psi, Eigen::MatrixXd& M) {
-    M.resize(3, 3);
-    M << -0.1, 1.0, 0.2 * std::sin(psi), -1.5 - 0.3 * std::cos(psi), -0.05, 0.0, 0.1, 0.0, -0.2;
+namespace {
+// A damped, periodically forced chain of five coupled oscillators (10 states: two column
+// blocks), with frequencies from 1 to 9 per rev.
+PeriodicMatrix chain() {
+  return [](double psi, Eigen::MatrixXd& M) {
+    const int m = 5;
+    M = Eigen::MatrixXd::Zero(2 * m, 2 * m);
+    M.topRightCorner(m, m).setIdentity();
+    for (int i = 0; i < m; ++i) {
+      const double w = 1.0 + 2.0 * i;
+      M(m + i, i) = -w * w * (1.0 + 0.1 * std::cos(psi));
+      M(m + i, m + i) = -0.05 * w;
+      if (i + 1 < m) M(m + i, i + 1) = M(m + i + 1, i) = 0.3 * std::sin(psi + i);
+    }
   };
+}
+}  // namespace
+
+// Column blocks run in parallel give the same numbers as one thread, bit for bit.
+TEST(TransitionMatrix, ThreadsDoNotChangeTheResult) {
+  ASSERT_EQ(transition_column_blocks(10), 2);
   const std::vector<double> t{1.0, 2.0 * std::numbers::pi};
-  const TransitionHistory one = transition_history(A, 3, t, {}, 1), three = transition_history(A, 3, t, {}, 3);
+  const TransitionHistory one = transition_history(chain(), 10, t, {}, 1), three = transition_history(chain(), 10, t, {}, 3);
   for (size_t k = 0; k < t.size(); ++k) EXPECT_EQ((one.phi[k] - three.phi[k]).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_EQ(one.steps, three.steps);
 }
 
-// A CVODE failure names the column (here: too few steps allowed).
-TEST(TransitionMatrix, FailureNamesTheColumn) {
+// The column blocks (Adams, functional iteration) against the column-by-column integrator
+// (Adams, Newton with the exact Jacobian) at a tolerance a hundred times tighter: a second method.
+TEST(TransitionMatrix, ColumnBlocksAgreeWithColumnByColumn) {
+  OdeOptions o;
+  o.relative_tolerance = 1e-11;
+  o.absolute_tolerance = 1e-13;
+  OdeOptions tight = o;
+  tight.relative_tolerance = 1e-13;
+  tight.absolute_tolerance = 1e-15;
+  const std::vector<double> t{2.0 * std::numbers::pi};
+  const TransitionHistory blocks = transition_history(chain(), 10, t, o, 2);
+  const TransitionHistory columns = transition_history(chain(), 10, t, tight, 2, {.column_blocks = 10, .newton = true});
+  const double scale = columns.phi[0].cwiseAbs().maxCoeff();
+  EXPECT_LT((blocks.phi[0] - columns.phi[0]).cwiseAbs().maxCoeff(), 1e-8 * scale);
+  EXPECT_THROW(transition_history(chain(), 10, t, o, 2, {.column_blocks = 2, .newton = true}), std::invalid_argument);
+}
+
+// A CVODE failure names the columns of the failing block (here: too few steps allowed).
+TEST(TransitionMatrix, FailureNamesTheColumns) {
   OdeOptions o;
   o.max_steps = 3;
   try {
     transition_history(oscillator(20.0), 2, {2 * std::numbers::pi}, o, 1);
     FAIL() << "expected a SolverError";
   } catch (const SolverError& e) {
-    EXPECT_NE(std::string(e.what()).find("column 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("columns 0-1"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("CV_TOO_MUCH_WORK"), std::string::npos) << e.what();
   }
 }
