@@ -63,12 +63,14 @@ docs: build
 # one leak inside libOSMesa itself.
 SANITIZE_DIR    ?= build-asan
 SANITIZE_LABELS ?= quick
+# Extra CMake settings of the sanitizer build; CI passes -DIMRA_WITH_FIGURES=OFF (doc/fuzzing.md, "CI").
+SANITIZE_CMAKE_ARGS ?=
 SANITIZE_FLAGS   = -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer
 sanitize:
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=$(CXX) \
 	      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
 	      -DCMAKE_CXX_FLAGS="$(SANITIZE_FLAGS)" -DCMAKE_EXE_LINKER_FLAGS="$(SANITIZE_FLAGS)" \
-	      -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)"
+	      -DCMAKE_SHARED_LINKER_FLAGS="$(SANITIZE_FLAGS)" $(SANITIZE_CMAKE_ARGS)
 	cmake --build $(SANITIZE_DIR) -j $(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan-suppressions.txt \

@@ -13,7 +13,8 @@
 //                              instances, Adams + Newton, 2 threads, rtol 1e-11): the session-4 integrator
 //   BM_TransitionMatrix/<n>    the same in two column blocks (matrix ODEs, Adams + functional
 //                              iteration): today's integrator; counter dphi = max |Phi - Phi_columns|
-// With IMRA_BENCH_REFERENCE set, counter err = max |Phi - Phi_ref|, Phi_ref column by column at rtol 1e-13.
+// With IMRA_BENCH_REFERENCE set, counter err = max |Phi - Phi_ref|, Phi_ref column by column at rtol 1e-13,
+// phi_max = max |Phi_ref|, deta = max |Lambda - Lambda_ref| / (2 pi |Lambda_ref|) (the exponent error, per rev).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
@@ -28,6 +29,7 @@
 #include "model/structural_options.hpp"
 #include "model/uniform_rotor.hpp"
 #include "solve/blade_equations.hpp"
+#include "solve/floquet.hpp"
 #include "solve/fourier.hpp"
 #include "solve/transition_matrix.hpp"
 
@@ -130,8 +132,17 @@ void bm_transition(benchmark::State& state, bool columns) {
   state.counters["modes"] = s.eq->size();
   state.counters["cvode_steps"] = static_cast<double>(steps);
   if (!columns) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
-  if (std::getenv("IMRA_BENCH_REFERENCE"))
-    state.counters["err"] = (phi - monodromy(s, interp, column_by_column(s), nullptr, 1e-13)).cwiseAbs().maxCoeff();
+  if (std::getenv("IMRA_BENCH_REFERENCE")) {
+    const Eigen::MatrixXd ref = monodromy(s, interp, column_by_column(s), nullptr, 1e-13);
+    state.counters["err"] = (phi - ref).cwiseAbs().maxCoeff();
+    state.counters["phi_max"] = ref.cwiseAbs().maxCoeff();
+    // Largest change of a characteristic exponent (both sorted least stable first), per rev.
+    const auto a = solve::characteristic_exponents(phi), b = solve::characteristic_exponents(ref);
+    double d = 0.0;
+    for (size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k].multiplier - b[k].multiplier) /
+                                                           (2 * M_PI * std::abs(b[k].multiplier)));
+    state.counters["deta"] = d;
+  }
 }
 void bm_transition_columns(benchmark::State& state) { bm_transition(state, true); }
 void bm_transition_blocks(benchmark::State& state) { bm_transition(state, false); }
