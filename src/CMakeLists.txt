@@ -52,6 +52,7 @@ add_library(imra_core
   solve/basis_convergence.cpp
   solve/time_integration.cpp
   solve/forward_flight.cpp
+  solve/hub_loads.cpp
   fem/displacement_field.cpp
   aero/inflow.cpp
   aero/airfoil_table.cpp
