@@ -206,6 +206,8 @@ int run_deck(const std::string& deck_path, const std::string& out_dir, bool chec
     set.add(r.analysis.name + ".out", listing);
     if (r.forward)
       for (const auto& [name, text] : tip_response_csv(r.analysis.name, *r.forward)) set.add(name, text);
+    if (r.forward)
+      for (const auto& [name, text] : report::hub_loads_csv(r.analysis.name, *r.forward)) set.add(name, text);
     if (after_write) rc = after_write(r, staging, figure_out, figure_err);
     set.commit();
   } catch (const std::exception& e) {

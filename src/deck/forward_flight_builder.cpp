@@ -25,7 +25,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       diag.error(c->where, std::string(name) + " needs a TRIM card (it belongs to the forward-flight analysis)",
                  static_cast<int>(std::string(name).size()));
   };
-  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP"}) unused_without_trim(n);
+  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP", "HUBLOADS"}) unused_without_trim(n);
   if (!trim) return;
   ff.requested = true;
   const Card* flight = deck.first("FLIGHT");
@@ -90,6 +90,19 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       diag.error((*r)["NPSI"].where,
                  r->describe("NPSI") + " = " + r->text("NPSI") + " violates NPSI > 2 NHARM (the response's harmonics)",
                  (*r)["NPSI"].width);
+  }
+  if (const Card* h = deck.first("HUBLOADS")) {
+    ff.hub_loads.requested = true;
+    ff.hub_loads.multiples = static_cast<int>(h->integer("NPMAX"));
+    // The grid of N azimuths resolves harmonics up to (N - 1) / 2 (doc/theory/vibratory-hub-loads.md).
+    const int highest = ff.hub_loads.multiples * ac.rotor.n_blades, resolved = (ff.response.azimuths - 1) / 2;
+    if (highest > resolved)
+      diag.error((*h)["NPMAX"].where,
+                 h->describe("NPMAX") + " = " + h->text("NPMAX") + " asks for the " + std::to_string(highest) +
+                     "/rev hub loads (" + std::to_string(ac.rotor.n_blades) + " blades); the " +
+                     std::to_string(ff.response.azimuths) + " azimuths of the response (PERIOD NPSI) resolve up to " +
+                     std::to_string(resolved) + "/rev",
+                 (*h)["NPMAX"].width);
   }
   if (const Card* f = deck.first("FLOQUET")) {
     ff.stability.requested = true;

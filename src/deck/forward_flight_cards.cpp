@@ -77,6 +77,17 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                 choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
                     .def("AUTO")}});
 
+  r.push_back({"HUBLOADS", "Vibratory hub loads of the N-bladed rotor.",
+               "For every converged forward-flight point: the blade's root loads over the azimuth (rotating hub "
+               "frame), the hub loads of the N identical blades in the shaft frame over the azimuth, their steady "
+               "part (the trim's C_H, C_Y, C_T and moments) and the harmonics pN/rev for p = 1 .. NPMAX, and the "
+               "largest of the other harmonics (which cancel between the blades: round-off). Listing section, "
+               "results member hub_loads and the file <case>_hub.csv (doc/theory/vibratory-hub-loads.md). "
+               "NPMAX N must stay below PERIOD NPSI / 2 (the harmonics the response's azimuths resolve). Without "
+               "the card the hub loads are not computed.",
+               CardKind::Data, false, 0,
+               {integer("NPMAX", "Highest multiple p of the pN/rev hub-load harmonics reported.").def("3").ge(1).le(20)}});
+
   r.push_back({"AIRFOIL", "Airfoil data, tip loss and apparent mass of the aerodynamic operator.",
                "FILE: a C81 table of cl, cd, cm against angle of attack and Mach number (doc/theory/airfoil-tables.md; "
                "relative to the deck; blank: the linear airfoil of the AERO card); a name longer than 8 characters "

@@ -15,6 +15,7 @@ add_library(imra_figures STATIC
   validation_overlay.cpp
   forward_flight_data.cpp
   tip_response.cpp
+  hub_loads.cpp
   damping_sweep.cpp
   root_locus.cpp
   figure_output.cpp

@@ -27,13 +27,15 @@ std::string kind_name(Kind k) {
       return "DAMPING";
     case Kind::RootLocus:
       return "ROOTLOC";
+    case Kind::HubLoads:
+      return "HUBLOADS";
   }
   return "?";
 }
 
 std::optional<Kind> parse_kind(std::string_view s) {
   for (Kind k : {Kind::Fan, Kind::Modes, Kind::Valid, Kind::Stress, Kind::Section, Kind::TipResponse, Kind::Damping,
-                 Kind::RootLocus})
+                 Kind::RootLocus, Kind::HubLoads})
     if (kind_name(k) == s) return k;
   return std::nullopt;
 }
@@ -47,6 +49,7 @@ std::pair<int, int> default_size(Kind k) {
     case Kind::Section:
       return {1000, 560};
     case Kind::TipResponse:
+    case Kind::HubLoads:
       return {1000, 900};
     case Kind::RootLocus:
       return {1000, 750};

@@ -7,6 +7,7 @@
 #include "figures/mode_shapes.hpp"
 #include "figures/root_locus.hpp"
 #include "figures/tip_response.hpp"
+#include "figures/hub_loads.hpp"
 
 namespace imra::figures {
 
@@ -64,6 +65,9 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
       break;
     case Kind::RootLocus:
       job.figure = root_locus(results, o, what, &job.notes);
+      break;
+    case Kind::HubLoads:
+      job.figure = hub_loads_figure(results, o, what);
       break;
     default:
       break;

@@ -19,6 +19,7 @@
 #include "figures/root_locus.hpp"
 #include "figures/stress_strain.hpp"
 #include "figures/tip_response.hpp"
+#include "figures/hub_loads.hpp"
 #include "figures/validation_overlay.hpp"
 #include "imra_config.hpp"
 #include "report/results_json.hpp"
@@ -72,7 +73,7 @@ void field_error(Diagnostics& diag, const Card& c, const char* field, const std:
 
 bool needs_results(Kind k) {
   return k == Kind::Fan || k == Kind::Modes || k == Kind::Valid || k == Kind::TipResponse || k == Kind::Damping ||
-         k == Kind::RootLocus;
+         k == Kind::RootLocus || k == Kind::HubLoads;
 }
 // Kinds that overlay several results files (one RESULTS card each, with a LABEL).
 bool overlays_results(Kind k) {
@@ -326,6 +327,9 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
         break;
       case Kind::RootLocus:
         job.figure = root_locus(results, o, results_name, &job.notes);
+        break;
+      case Kind::HubLoads:
+        job.figure = hub_loads_figure(results, o, results_name);
         break;
     }
     job.metadata = png_metadata(prov, kind, job.figure.title);

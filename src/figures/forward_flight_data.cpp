@@ -47,6 +47,38 @@ bool has_sweep(const json& results) {
   return results.is_object() && results.contains("sweep");
 }
 
+HubLoadsData read_hub_loads(const json& results, const std::string& what) {
+  if (!results.is_object() || !results.contains("hub_loads"))
+    throw FigureError(what + ": no 'hub_loads' member (the vibratory hub loads: the deck needs a HUBLOADS card)");
+  const json& h = results["hub_loads"];
+  const std::string hwhat = what + ": hub_loads";
+  if (!h.is_object()) throw FigureError(hwhat + " is not an object");
+  HubLoadsData d;
+  d.blades = static_cast<int>(finite_number(h, "blades", hwhat));
+  d.psi_deg = finite_numbers(h, "azimuth_deg", hwhat);
+  if (d.psi_deg.size() < 2) throw FigureError(hwhat + ": 'azimuth_deg' needs at least two azimuths");
+  const json& root = member(h, "root", hwhat);
+  const char* rn[6] = {"FX", "FY", "FZ", "MX", "MY", "MZ"};
+  for (int i = 0; i < 6; ++i) {
+    d.root[static_cast<size_t>(i)] = finite_numbers(root, rn[i], hwhat + ".root");
+    if (d.root[static_cast<size_t>(i)].size() != d.psi_deg.size())
+      throw FigureError(hwhat + ".root: '" + rn[i] + "' has " + std::to_string(d.root[static_cast<size_t>(i)].size()) +
+                        " values for " + std::to_string(d.psi_deg.size()) + " azimuths");
+  }
+  const json& hs = member(h, "harmonics", hwhat);
+  if (!hs.is_array()) throw FigureError(hwhat + ": 'harmonics' is not an array");
+  const char* hn[6] = {"CH", "CY", "CT", "CMX", "CMY", "CMZ"};
+  for (size_t k = 0; k < hs.size(); ++k) {
+    const std::string kwhat = hwhat + "." + index_of("harmonics", k);
+    HubLoadsData::Harmonic m;
+    m.order = static_cast<int>(finite_number(hs[k], "order", kwhat));
+    const json& a = member(hs[k], "amplitude", kwhat);
+    for (int i = 0; i < 6; ++i) m.amplitude[static_cast<size_t>(i)] = finite_number(a, hn[i], kwhat + ".amplitude");
+    d.harmonics.push_back(m);
+  }
+  return d;
+}
+
 TipResponse read_tip_response(const json& results, const std::string& what) {
   if (!has_response(results))
     throw FigureError(what +

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <array>
 #include <vector>
 
 #include "figures/figure_common.hpp"
@@ -28,6 +29,20 @@ struct TipResponse {
   std::vector<double> lag, flap, torsion_deg;  // tip.lag (v/R), tip.flap (w/R), tip.torsion_deg (phi, deg)
 };
 TipResponse read_tip_response(const nlohmann::json& results, const std::string& what);
+
+// "hub_loads" (HUBLOADS card): one blade's root loads over the azimuth (FX, FY, FZ, MX, MY, MZ,
+// rotating frame, per blade) and the amplitudes of the rotor's pN/rev hub loads (CH .. CMZ).
+struct HubLoadsData {
+  int blades = 0;
+  std::vector<double> psi_deg;
+  std::array<std::vector<double>, 6> root;
+  struct Harmonic {
+    int order = 0;
+    std::array<double, 6> amplitude{};
+  };
+  std::vector<Harmonic> harmonics;
+};
+HubLoadsData read_hub_loads(const nlohmann::json& results, const std::string& what);
 
 // One Floquet exponent eta = real + i imag (per rev) of a tracked mode.
 struct Exponent {

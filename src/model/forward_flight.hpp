@@ -68,6 +68,12 @@ struct AeroSpec {
   bool radial_drag = false;    // the spanwise component of the profile drag
 };
 
+// HUBLOADS card: the vibratory hub loads of every converged point (doc/theory/vibratory-hub-loads.md).
+struct HubLoadsSpec {
+  bool requested = false;
+  int multiples = 3;  // the pN/rev harmonics reported, p = 1..multiples
+};
+
 enum class SweepParameter { AdvanceRatio, Weight, PlyAngle, Path, Density };
 struct SweepSpec {
   SweepParameter parameter = SweepParameter::AdvanceRatio;
@@ -82,6 +88,7 @@ struct ForwardFlightCase {
   ResponseSpec response;
   StabilitySpec stability;
   AeroSpec aero;
+  HubLoadsSpec hub_loads;
   std::optional<SweepSpec> sweep;
 };
 

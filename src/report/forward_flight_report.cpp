@@ -114,6 +114,69 @@ nlohmann::json exponents_json(const solve::StabilityResult& s) {
   return a;
 }
 
+// The six hub-load components (solve/hub_loads.hpp) by their coefficient names.
+constexpr const char* kHubNames[6] = {"CH", "CY", "CT", "CMX", "CMY", "CMZ"};
+constexpr const char* kRootNames[6] = {"FX", "FY", "FZ", "MX", "MY", "MZ"};
+
+void vibratory_hub_listing(std::ostringstream& o, const solve::FlightPoint& p) {
+  const solve::VibratoryHubLoads& v = *p.hub;
+  o << "  point " << p.label << "   (" << v.blades << " blades, " << v.psi.size()
+    << " azimuths: harmonics up to " << v.highest_harmonic << "/rev resolved)\n";
+  o << "  component        steady";
+  for (const auto& h : v.harmonics)
+    o << fmt::format("   {:>2d}/rev cos      sin        amplitude", h.order);
+  o << "\n";
+  const char* names[6] = {"C_H (aft)", "C_Y (advancing)", "C_T (up)", "C_Mx (roll)", "C_My (pitch)", "C_Mz (yaw)"};
+  for (int i = 0; i < 6; ++i) {
+    o << fmt::format("  {:<15} {:12.5e}", names[i], v.steady[i]);
+    for (const auto& h : v.harmonics)
+      o << fmt::format("  {:12.5e} {:12.5e} {:12.5e}", h.cos[i], h.sin[i], h.amplitude()[i]);
+    o << "\n";
+  }
+  o << "  largest non-pN harmonic (cancels between the blades): " << fmt::format("{:.3e}", v.other_harmonics) << " ("
+    << fmt::format("{:.2e}", v.scale > 0 ? v.other_harmonics / v.scale : 0.0) << " of the largest hub load)\n";
+  // The blade's root loads: their first harmonics (what the hub's pN/rev loads come from is in the CSV).
+  o << "  blade root loads (rotating frame, per blade, same coefficients): mean and 1/rev amplitude\n";
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::VectorXd c = solve::harmonics_of(v.root.row(i).transpose(), 1);
+    o << fmt::format("    {:<3} {:12.5e} {:12.5e}\n", kRootNames[i], c[0], std::hypot(c[1], c[2]));
+  }
+}
+
+nlohmann::json hub_harmonics_json(const solve::VibratoryHubLoads& v) {
+  auto named = [](const solve::LoadVector& x) {
+    nlohmann::json j = nlohmann::json::object();
+    for (int i = 0; i < 6; ++i) j[kHubNames[i]] = x[i];
+    return j;
+  };
+  nlohmann::json h = nlohmann::json::array();
+  for (const auto& m : v.harmonics)
+    h.push_back({{"order", m.order}, {"cos", named(m.cos)}, {"sin", named(m.sin)}, {"amplitude", named(m.amplitude())}});
+  return {{"blades", v.blades},
+          {"steady", named(v.steady)},
+          {"harmonics", h},
+          {"highest_resolved_harmonic", v.highest_harmonic},
+          {"other_harmonics", v.other_harmonics},
+          {"other_harmonics_relative", v.scale > 0 ? v.other_harmonics / v.scale : 0.0}};
+}
+
+nlohmann::json hub_loads_json(const solve::VibratoryHubLoads& v) {
+  nlohmann::json j = hub_harmonics_json(v);
+  std::vector<double> az;
+  for (double p : v.psi) az.push_back(p * kDeg);
+  j["azimuth_deg"] = az;
+  nlohmann::json root = nlohmann::json::object(), hub = nlohmann::json::object();
+  for (int i = 0; i < 6; ++i) {
+    std::vector<double> a, b;
+    for (Eigen::Index k = 0; k < v.root.cols(); ++k) a.push_back(v.root(i, k)), b.push_back(v.hub(i, k));
+    root[kRootNames[i]] = a;
+    hub[kHubNames[i]] = b;
+  }
+  j["root"] = root;
+  j["hub"] = hub;
+  return j;
+}
+
 const solve::FlightPoint* first_converged(const solve::ForwardFlightResults& r) {
   for (const auto& p : r.points)
     if (p.ok()) return &p;
@@ -230,6 +293,14 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     for (const auto& row : load_rows(p.loads, sigma)) {
       o << fmt::format("    {:<40} {:14.6e}\n", row.name, row.value);
     }
+  }
+
+  if (ff.hub_loads.requested) {
+    heading(o, std::to_string(n++) +
+                   ". VIBRATORY HUB LOADS (all blades, shaft axes, about the hub centre; rho pi R^2 (Omega R)^2 [R])");
+    o << "  value = steady + sum over p of (cos pN psi, sin pN psi) parts; psi the azimuth of blade 1\n";
+    for (const auto& p : r.points)
+      if (p.ok() && p.hub) vibratory_hub_listing(o, p);
   }
 
   if (ff.stability.requested) {
@@ -375,6 +446,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
                         {"relative_difference", ck.reference > 0 ? ck.max_difference / ck.reference : 0.0}});
     resp["cross_check"] = checks;
     j["response"] = resp;
+    if (p->hub) j["hub_loads"] = hub_loads_json(*p->hub);
     if (p->stability)
       j["stability"] = {{"converged", true},
                         {"route", p->stability->route},
@@ -389,6 +461,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
       if (q.ok()) e["trim"] = trim_json(q);
       e["exponents"] = q.stability ? exponents_json(*q.stability) : nlohmann::json::array();
       if (q.stability) e["all"] = all_exponents_json(*q.stability);
+      if (q.hub) e["hub_loads"] = hub_harmonics_json(*q.hub);
       pts.push_back(e);
     }
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"label", sweep_label(r.sweep_parameter)}, {"points", pts}};
@@ -409,6 +482,35 @@ std::vector<std::pair<std::string, std::string>> tip_response_csv(const std::str
                     p.tip(1, j), p.tip(2, j) * kDeg);
     }
     out.emplace_back(r.sweep ? name + "_tip_" + std::to_string(k) + ".csv" : name + "_tip.csv", s.str());
+  }
+  return out;
+}
+
+}  // namespace imra::report
+
+namespace imra::report {
+
+std::vector<std::pair<std::string, std::string>> hub_loads_csv(const std::string& name,
+                                                               const solve::ForwardFlightResults& r) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (size_t k = 0; k < r.points.size(); ++k) {
+    const solve::FlightPoint& p = r.points[k];
+    if (!p.ok() || !p.hub) continue;
+    const solve::VibratoryHubLoads& v = *p.hub;
+    std::ostringstream s;
+    s << "# IMRA blade root loads (rotating frame, per blade) and hub loads (" << v.blades
+      << " blades, shaft frame), " << p.label << "; coefficients on rho pi R^2 (Omega R)^2 [R]\n";
+    s << "psi_deg";
+    for (const char* c : kRootNames) s << ",root_" << c;
+    for (const char* c : kHubNames) s << ",hub_" << c;
+    s << "\n";
+    for (Eigen::Index j = 0; j < v.root.cols(); ++j) {
+      s << fmt::format("{:.4f}", v.psi[static_cast<size_t>(j)] * kDeg);
+      for (int i = 0; i < 6; ++i) s << fmt::format(",{:.10e}", v.root(i, j));
+      for (int i = 0; i < 6; ++i) s << fmt::format(",{:.10e}", v.hub(i, j));
+      s << "\n";
+    }
+    out.emplace_back(r.sweep ? name + "_hub_" + std::to_string(k) + ".csv" : name + "_hub.csv", s.str());
   }
   return out;
 }

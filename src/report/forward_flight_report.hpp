@@ -24,4 +24,9 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
 std::vector<std::pair<std::string, std::string>> tip_response_csv(const std::string& case_name,
                                                                   const solve::ForwardFlightResults& r);
 
+// (file name, contents) of the root- and hub-load CSV of every converged point with hub loads
+// (HUBLOADS card): <case>_hub.csv, or <case>_hub_<k>.csv for the points of a sweep.
+std::vector<std::pair<std::string, std::string>> hub_loads_csv(const std::string& case_name,
+                                                               const solve::ForwardFlightResults& r);
+
 }  // namespace imra::report

@@ -260,6 +260,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       continue;
     }
 
+    if (ff.hub_loads.requested) fp.hub = vibratory_hub_loads(eq, fp.response, fp.flight, ff.hub_loads.multiples);
     fp.tip.resize(3, fp.response.points());
     for (int j = 0; j < fp.response.points(); ++j) fp.tip.col(j) = eq.tip_deflection(fp.response.y.col(j));
 
