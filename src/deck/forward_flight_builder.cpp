@@ -25,7 +25,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       diag.error(c->where, std::string(name) + " needs a TRIM card (it belongs to the forward-flight analysis)",
                  static_cast<int>(std::string(name).size()));
   };
-  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP", "HUBLOADS"}) unused_without_trim(n);
+  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP", "HUBLOAD"}) unused_without_trim(n);
   if (!trim) return;
   ff.requested = true;
   const Card* flight = deck.first("FLIGHT");
@@ -91,7 +91,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                  r->describe("NPSI") + " = " + r->text("NPSI") + " violates NPSI > 2 NHARM (the response's harmonics)",
                  (*r)["NPSI"].width);
   }
-  if (const Card* h = deck.first("HUBLOADS")) {
+  if (const Card* h = deck.first("HUBLOAD")) {
     ff.hub_loads.requested = true;
     ff.hub_loads.multiples = static_cast<int>(h->integer("NPMAX"));
     // The grid of N azimuths resolves harmonics up to (N - 1) / 2 (doc/theory/vibratory-hub-loads.md).

@@ -77,7 +77,7 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                 choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
                     .def("AUTO")}});
 
-  r.push_back({"HUBLOADS", "Vibratory hub loads of the N-bladed rotor.",
+  r.push_back({"HUBLOAD", "Vibratory hub loads of the N-bladed rotor.",
                "For every converged forward-flight point: the blade's root loads over the azimuth (rotating hub "
                "frame), the hub loads of the N identical blades in the shaft frame over the azimuth, their steady "
                "part (the trim's C_H, C_Y, C_T and moments) and the harmonics pN/rev for p = 1 .. NPMAX, and the "

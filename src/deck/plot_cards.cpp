@@ -41,15 +41,15 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
       "flap w and torsion phi against x/R). TIPRESP: the periodic forward-flight tip response (lag v/R, flap w/R, "
       "torsion phi in deg) against azimuth. DAMPING: the damping Re(eta) of the mode MODE (blank: LAG1) against the "
       "sweep parameter. ROOTLOC: the root locus (Re eta, Im eta) of every mode along the sweep (MODE: only that "
-      "mode); without a sweep, the exponents of the run's one stability point. HUBLOADS: the blade's root "
-      "loads against azimuth and a bar chart of the pN/rev hub-load amplitudes (needs a HUBLOADS card). DAMPING "
+      "mode); without a sweep, the exponents of the run's one stability point. HUBLOAD: the blade's root "
+      "loads against azimuth and a bar chart of the pN/rev hub-load amplitudes (needs a HUBLOAD card). DAMPING "
       "needs a SWEEP card, ROOTLOC a SWEEP or a FLOQUET card. FILE is a plain file name ending in .png (blank: "
       "<case>_<kind>.png, kind in lower case); a name longer than 8 characters is written in free-field or "
       "large-field form. WIDTH and HEIGHT are in pixels at 100 dpi (blank: 1000 x 700 for FAN and DAMPING, 1000 x "
-      "950 for MODES, 1000 x 900 for TIPRESP and HUBLOADS, 1000 x 750 for ROOTLOC). SELECT chooses the modes drawn by FAN and "
+      "950 for MODES, 1000 x 900 for TIPRESP and HUBLOAD, 1000 x 750 for ROOTLOC). SELECT chooses the modes drawn by FAN and "
       "MODES: BASIS (the modal basis) or ALL (every mode of the results). See doc/figures.md.",
       true, 0,
-      {choice("KIND", {"FAN", "MODES", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOADS"}, "Figure kind.").req(),
+      {choice("KIND", {"FAN", "MODES", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOAD"}, "Figure kind.").req(),
        text("FILE", "Output file name (.png), in the output folder; blank = <case>_<kind>.png."),
        integer("WIDTH", "Image width, pixels (blank: the kind's default).").ge(300).le(4000),
        integer("HEIGHT", "Image height, pixels (blank: the kind's default).").ge(200).le(4000),

@@ -13,7 +13,7 @@ namespace {
 // Default image size of each kind (doc/figures.md; the same as figures::default_size).
 std::pair<int, int> default_size(const std::string& kind) {
   if (kind == "MODES") return {1000, 950};
-  if (kind == "TIPRESP" || kind == "HUBLOADS") return {1000, 900};
+  if (kind == "TIPRESP" || kind == "HUBLOAD") return {1000, 900};
   if (kind == "ROOTLOC") return {1000, 750};
   return {1000, 700};
 }
@@ -44,8 +44,8 @@ void build_plot_requests(const Deck& deck, model::AnalysisCase& analysis, Diagno
       diag.error(kind.where, c->describe("KIND") + " = FAN needs fan-plot data: add a FANPLOT card", kind.width);
     // DAMPING and ROOTLOC draw the run's own sweep (results member "sweep").
     // ROOTLOC of a run without a sweep draws its one stability point.
-    if (p.kind == "HUBLOADS" && !deck.first("HUBLOADS"))
-      diag.error(kind.where, c->describe("KIND") + " = HUBLOADS needs the vibratory hub loads: add a HUBLOADS card",
+    if (p.kind == "HUBLOAD" && !deck.first("HUBLOAD"))
+      diag.error(kind.where, c->describe("KIND") + " = HUBLOAD needs the vibratory hub loads: add a HUBLOAD card",
                  kind.width);
     if (p.kind == "DAMPING" && !deck.first("SWEEP"))
       diag.error(kind.where, c->describe("KIND") + " = " + p.kind + " needs a SWEEP card", kind.width);

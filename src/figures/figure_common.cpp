@@ -28,7 +28,7 @@ std::string kind_name(Kind k) {
     case Kind::RootLocus:
       return "ROOTLOC";
     case Kind::HubLoads:
-      return "HUBLOADS";
+      return "HUBLOAD";
   }
   return "?";
 }

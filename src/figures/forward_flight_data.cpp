@@ -49,7 +49,7 @@ bool has_sweep(const json& results) {
 
 HubLoadsData read_hub_loads(const json& results, const std::string& what) {
   if (!results.is_object() || !results.contains("hub_loads"))
-    throw FigureError(what + ": no 'hub_loads' member (the vibratory hub loads: the deck needs a HUBLOADS card)");
+    throw FigureError(what + ": no 'hub_loads' member (the vibratory hub loads: the deck needs a HUBLOAD card)");
   const json& h = results["hub_loads"];
   const std::string hwhat = what + ": hub_loads";
   if (!h.is_object()) throw FigureError(hwhat + " is not an object");

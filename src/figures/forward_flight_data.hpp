@@ -30,7 +30,7 @@ struct TipResponse {
 };
 TipResponse read_tip_response(const nlohmann::json& results, const std::string& what);
 
-// "hub_loads" (HUBLOADS card): one blade's root loads over the azimuth (FX, FY, FZ, MX, MY, MZ,
+// "hub_loads" (HUBLOAD card): one blade's root loads over the azimuth (FX, FY, FZ, MX, MY, MZ,
 // rotating frame, per blade) and the amplitudes of the rotor's pN/rev hub loads (CH .. CMZ).
 struct HubLoadsData {
   int blades = 0;

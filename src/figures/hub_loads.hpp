@@ -1,5 +1,5 @@
 #pragma once
-// Vibratory hub loads (HUBLOADS): the blade's root forces and moments against azimuth (two
+// Vibratory hub loads (HUBLOAD): the blade's root forces and moments against azimuth (two
 // panels, rotating frame, per blade) and a bar chart of the amplitudes of the rotor's pN/rev
 // hub loads per component, from the "hub_loads" member of a results file
 // (doc/theory/vibratory-hub-loads.md).

@@ -73,7 +73,7 @@ TEST(HubLoadsFigure, MissingMemberNamesTheCard) {
     FAIL() << "no error";
   } catch (const FigureError& e) {
     EXPECT_NE(std::string(e.what()).find("run.json: no 'hub_loads' member"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("HUBLOADS card"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("HUBLOAD card"), std::string::npos);
   }
   nlohmann::json j = synthetic();
   j["hub_loads"]["root"]["MZ"] = std::vector<double>{1.0};

@@ -68,7 +68,7 @@ struct AeroSpec {
   bool radial_drag = false;    // the spanwise component of the profile drag
 };
 
-// HUBLOADS card: the vibratory hub loads of every converged point (doc/theory/vibratory-hub-loads.md).
+// HUBLOAD card: the vibratory hub loads of every converged point (doc/theory/vibratory-hub-loads.md).
 struct HubLoadsSpec {
   bool requested = false;
   int multiples = 3;  // the pN/rev harmonics reported, p = 1..multiples

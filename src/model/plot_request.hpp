@@ -6,7 +6,7 @@
 namespace imra::model {
 
 struct PlotRequest {
-  std::string kind;  // "FAN", "MODES", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOADS"
+  std::string kind;  // "FAN", "MODES", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOAD"
   std::string file;  // output file name (in the output folder); empty = <case>_<kind>.png
   int width = 1000, height = 700;
   bool all_modes = false;  // SELECT ALL: every mode of the results, not only the modal basis

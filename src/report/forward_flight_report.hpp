@@ -25,7 +25,7 @@ std::vector<std::pair<std::string, std::string>> tip_response_csv(const std::str
                                                                   const solve::ForwardFlightResults& r);
 
 // (file name, contents) of the root- and hub-load CSV of every converged point with hub loads
-// (HUBLOADS card): <case>_hub.csv, or <case>_hub_<k>.csv for the points of a sweep.
+// (HUBLOAD card): <case>_hub.csv, or <case>_hub_<k>.csv for the points of a sweep.
 std::vector<std::pair<std::string, std::string>> hub_loads_csv(const std::string& case_name,
                                                                const solve::ForwardFlightResults& r);
 

@@ -49,7 +49,7 @@ struct FlightPoint {
   PeriodicResponse response;        // the deck's method, on the output azimuths
   Eigen::MatrixXd tip;              // 3 x N: tip lag v/R, flap w/R, torsion phi (rad) at the response azimuths
   RotorLoads loads;
-  std::optional<VibratoryHubLoads> hub;  // HUBLOADS card: the vibratory hub loads
+  std::optional<VibratoryHubLoads> hub;  // HUBLOAD card: the vibratory hub loads
   std::vector<CrossCheck> checks;
   std::optional<StabilityResult> stability;
   bool ok() const { return status == "converged"; }
