@@ -68,10 +68,12 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
       "(SHEAR); SECTION (the composite box cross section to scale, Fig. 4) from BOXSEC; TIPRESP (tip response "
       "against azimuth, Fig. 2) and DAMPING (damping of the mode MODE against the sweep parameter, Figs. 5-6) "
       "from one or more results files (one RESULTS card each, overlaid); ROOTLOC (root locus along the sweep) "
-      "from one results file. FILE is the output name in the output folder (blank: <spec file stem>.png). File "
+      "from one results file; HUBLOAD (root loads against azimuth and the pN/rev hub-load bar chart) from one "
+      "results file with hub loads. FILE is the output name in the output folder (blank: <spec file stem>.png). File "
       "names are resolved relative to the specification file.",
       false, 1,
-      {choice("KIND", {"FAN", "MODES", "VALID", "STRESS", "SECTION", "TIPRESP", "DAMPING", "ROOTLOC"}, "Figure kind.")
+      {choice("KIND", {"FAN", "MODES", "VALID", "STRESS", "SECTION", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOAD"},
+              "Figure kind.")
            .req(),
        text("FILE", "Output file name (.png); blank = <spec stem>.png."),
        integer("WIDTH", "Image width, pixels (blank: the kind's default).").ge(300).le(4000),
