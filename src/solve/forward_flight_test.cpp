@@ -12,26 +12,13 @@
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
 #include "solve/harmonic_balance_trim.hpp"
+#include "solve/test_blade.hpp"
 
 namespace imra::solve {
 namespace {
 
-constexpr double kLock = 5.5;
-
-struct Blade {
-  model::RotorModel rotor;
-  fem::ModalSolution modes;
-  std::vector<int> basis;
-};
-
-Blade baseline(int n_el = 8) {
-  Blade b;
-  b.rotor = model::baseline_rotor();
-  b.rotor.air_density = kLock / 3.0 / (2 * M_PI * 0.055);
-  b.modes = fem::rotating_modes(b.rotor, n_el, 0.0);
-  b.basis = fem::select_modal_basis(b.modes, {});
-  return b;
-}
+using test::Blade;
+using test::baseline;  // Lock number 5.5
 
 // A uniform blade hinged at the axis, stiff in bending: the rigid flapping blade.
 Blade rigid_flapping_blade(double chord, double lock) {
@@ -55,13 +42,7 @@ Blade rigid_flapping_blade(double chord, double lock) {
   return b;
 }
 
-// The blade equations on the explicit path with analytic Jacobians (the fast one).
-BladeEquations explicit_equations(const Blade& b) {
-  model::StructuralOptions so;
-  so.path = model::StructuralPath::Explicit;
-  so.jacobian = model::JacobianMethod::Analytic;
-  return BladeEquations(b.rotor, b.modes, b.basis, 8, so, {});
-}
+using test::explicit_equations;
 
 PeriodicResponse steady_response(const BladeEquations& eq, const FlightState& f) {
   HarmonicBalanceOptions o;

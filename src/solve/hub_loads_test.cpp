@@ -14,31 +14,15 @@
 #include "solve/harmonic_balance_trim.hpp"
 #include "solve/hub_loads.hpp"
 #include "solve/quasilinearization.hpp"
+#include "solve/test_blade.hpp"
 
 namespace imra::solve {
 namespace {
 
-struct Blade {
-  model::RotorModel rotor;
-  fem::ModalSolution modes;
-  std::vector<int> basis;
-};
+using test::Blade;
 
-Blade hingeless_blade() {
-  Blade b;
-  b.rotor = model::baseline_rotor();
-  b.rotor.air_density = 5.5 / 3.0 / (2 * M_PI * 0.055);
-  b.modes = fem::rotating_modes(b.rotor, 8, 0.0);
-  b.basis = fem::select_modal_basis(b.modes, {});
-  return b;
-}
 
-BladeEquations explicit_equations(const Blade& b) {
-  model::StructuralOptions so;
-  so.path = model::StructuralPath::Explicit;
-  so.jacobian = model::JacobianMethod::Analytic;
-  return BladeEquations(b.rotor, b.modes, b.basis, 8, so, {});
-}
+using test::explicit_equations;
 
 FlightState forward_flight(double mu) {
   FlightState f;
@@ -68,7 +52,7 @@ std::complex<double> complex_harmonic(const Eigen::VectorXd& re, const Eigen::Ve
 }
 
 TEST(HubLoads, SteadyPartIsTheRotorLoadsAndOnlyPNHarmonicsSurvive) {
-  const Blade b = hingeless_blade();
+  const Blade b = test::baseline();
   const BladeEquations eq = explicit_equations(b);
   const FlightState f = forward_flight(0.3);
   for (int points : {36, 35}) {  // 4 blades on the grid, and between grid points (the interpolant)
@@ -93,7 +77,7 @@ TEST(HubLoads, PNHarmonicsFollowFromTheRotatingHarmonics) {
   // root loads in complex form, in-plane r = r_x + i r_y and c_h its harmonics, the fixed-frame
   // in-plane hub load X + i Y has the harmonics N c_(m-1) (e^{i m psi}) for m = pN and zero
   // otherwise; the axial components (F_z, M_z) have N times the blade's pN harmonics.
-  const Blade b = hingeless_blade();
+  const Blade b = test::baseline();
   const BladeEquations eq = explicit_equations(b);
   const FlightState f = forward_flight(0.35);
   const PeriodicResponse r = periodic_response(eq, f, 8, 48);
