@@ -7,6 +7,7 @@
 #include "figures/mode_shapes.hpp"
 #include "figures/root_locus.hpp"
 #include "figures/tip_response.hpp"
+#include "figures/hub_loads.hpp"
 
 namespace imra::figures {
 
@@ -68,6 +69,9 @@ FigureJob plot_request_job(const nlohmann::json& results, const model::PlotReque
     case Kind::RootLocus:
       job.figure = root_locus(first_subcase ? *first_subcase : results, o, first_subcase ? own.front().what : what,
                               &job.notes);
+      break;
+    case Kind::HubLoads:
+      job.figure = hub_loads_figure(results, o, what);
       break;
     default:
       break;

@@ -29,4 +29,9 @@ nlohmann::json timing_json(const solve::FlightPoint& p);
 std::vector<std::pair<std::string, std::string>> tip_response_csv(const std::string& case_name,
                                                                   const solve::ForwardFlightResults& r);
 
+// (file name, contents) of the root- and hub-load CSV of every converged point with hub loads
+// (HUBLOAD card): <case>_hub.csv, or <case>_hub_<k>.csv for the points of a sweep.
+std::vector<std::pair<std::string, std::string>> hub_loads_csv(const std::string& case_name,
+                                                               const solve::ForwardFlightResults& r);
+
 }  // namespace imra::report
