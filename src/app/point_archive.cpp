@@ -119,6 +119,7 @@ class Reader {
   }
   void raw(void* p, size_t n) {
     need(n);
+    if (n == 0) return;  // an empty matrix has no storage: memcpy must not see its null pointer
     std::memcpy(p, b_.data() + at_, n);
     at_ += n;
   }
