@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "report/forward_flight_report.hpp"
+#include "structure/box_spec.hpp"
 #include "structure/section_model.hpp"
 #include "structure/warping.hpp"
 
@@ -52,15 +53,7 @@ nlohmann::json calibrated_section_json(const model::RotorModel& rotor, const mod
       j["height_over_chord"] = c.width_ratio * std::sqrt(k.ei_flap / k.ei_lag);
       break;
     case model::SectionChoice::Shape::Box: {
-      structure::BoxSpec b;
-      b.width = width;
-      b.t1 = c.t1_ratio * p.chord;
-      b.t2 = c.t2_ratio * p.chord;
-      b.isotropic = !c.composite;
-      b.lamina = {c.e1, c.e2, c.g12, c.nu12};
-      b.ply_angle = c.ply_angle;
-      b.warping = c.warping;
-      const structure::CalibratedBox cb = structure::composite_box(k, b);
+      const structure::CalibratedBox cb = structure::composite_box(k, structure::box_spec(c, p.chord));
       s = cb.section;
       j["kind"] = c.composite ? "composite thin-walled box" : "isotropic thin-walled box";
       j["width_over_chord"] = cb.dimensions.c / p.chord;

@@ -7,6 +7,7 @@
 #include "fem/centrifugal_tension.hpp"
 #include "fem/element_quadrature.hpp"
 #include "fem/shape_functions.hpp"
+#include "structure/box_spec.hpp"
 
 namespace imra::structure {
 
@@ -32,15 +33,7 @@ const SectionModel* BladeStructuralOperator::section_for(const model::SectionPro
       if (extensible)
         throw std::invalid_argument(
             "a BOX section cannot also be calibrated to EA: with TENSION AXIAL use RECT or ELLIPSE");
-      BoxSpec b;
-      b.width = width;
-      b.t1 = c.t1_ratio * p.chord;
-      b.t2 = c.t2_ratio * p.chord;
-      b.isotropic = !c.composite;
-      b.lamina = {c.e1, c.e2, c.g12, c.nu12};
-      b.ply_angle = c.ply_angle;
-      b.warping = c.warping;
-      s = std::make_unique<SectionModel>(composite_box(k, b).section);
+      s = std::make_unique<SectionModel>(composite_box(k, box_spec(c, p.chord)).section);
       break;
     }
   }
