@@ -56,6 +56,7 @@ add_library(imra_core
   solve/hub_loads.cpp
   fem/displacement_field.cpp
   aero/inflow.cpp
+  aero/dynamic_inflow.cpp
   aero/airfoil_table.cpp
   structure/blade_structural_operator.cpp
   report/output_set.cpp

@@ -19,16 +19,21 @@ namespace imra::aero {
 
 // Inflow through the disk, positive down, per Omega R:
 //   lambda(r, psi) = lambda_free + lambda_induced (1 + kx r cos psi + ky r sin psi)
-// (uniform when kx = ky = 0, Drees' linear distribution with drees_coefficients).
+//                    + d0 + d1c r cos psi + d1s r sin psi
+// (uniform when kx = ky = 0, Drees' linear distribution with drees_coefficients; d0, d1c, d1s:
+// the dynamic-inflow states of aero/dynamic_inflow.hpp, zero without them).
 struct Inflow {
   double lambda_free = 0.0;     // from the free stream through the disk (mu tan alpha_s)
   double lambda_induced = 0.0;  // mean induced inflow lambda_i
   double kx = 0.0, ky = 0.0;    // Drees' first-harmonic weights
+  double d0 = 0.0, d1c = 0.0, d1s = 0.0;  // dynamic-inflow states (lambda_0, lambda_1c, lambda_1s perturbations)
 
   // lambda at radial position r (any scalar type: double, AD jets), psi given by its cosine and sine.
   template <typename T>
   T at(const T& r, const T& cos_psi, const T& sin_psi) const {
-    return T(lambda_free) + lambda_induced * (T(1.0) + kx * r * cos_psi + ky * r * sin_psi);
+    const T base = T(lambda_free) + lambda_induced * (T(1.0) + kx * r * cos_psi + ky * r * sin_psi);
+    if (d0 == 0.0 && d1c == 0.0 && d1s == 0.0) return base;  // the same bits as without the states
+    return base + T(d0) + r * (d1c * cos_psi + d1s * sin_psi);
   }
   double total() const { return lambda_free + lambda_induced; }
   // Glauert's momentum equation for the mean induced inflow, as a residual:

@@ -96,6 +96,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
         "the forward-flight equations are built for the inextensional blade (STRUCT TENSION FORCE); "
         "TENSION AXIAL is available for modes and statics only");
   if (n_ == 0) throw std::invalid_argument("the modal basis is empty");
+  inflow_states_ = aero.inflow_states;
   airfoil_.linear = rotor.airfoil;
   airfoil_.table = aero.table;
   airfoil_.tip_mach = aero.tip_mach;
@@ -240,7 +241,8 @@ void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJe
                thdd = -c.theta1c * cp - c.theta1s * sp;
   const J thetaG = ad::time_jet<S>(S(th + p.twist), S(thd), S(thdd));
   const inertia::DeformedSection<S> d = inertia::deformed_section(frame_, p.x, z, thetaG);
-  inertia::SectionLoads<S> L = inertia::section_inertia_loads(p.inertia, d);
+  inertia::SectionLoads<S> L =
+      f.inertia_loads ? inertia::section_inertia_loads(p.inertia, d) : inertia::SectionLoads<S>{};
   if (aerodynamics_ && p.aerodynamic) {
     const inertia::SectionLoads<S> A =
         aero::section_aerodynamic_loads(p.aero, airfoil_, rotor_.air_density, d, f.stream, psi_j);
@@ -422,20 +424,30 @@ Eigen::MatrixXd BladeEquations::mass_matrix(const Eigen::VectorXd& y, const Eige
 
 Eigen::VectorXd BladeEquations::state(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                                       const Eigen::VectorXd& w) const {
-  if (w.size() != extra_states()) throw std::invalid_argument("BladeEquations::state: wrong number of extra states");
-  Eigen::VectorXd x(state_size());
-  x << y, yd, w;
+  if (w.size() != extra_states() && w.size() != 0)
+    throw std::invalid_argument("BladeEquations::state: wrong number of extra states");
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(state_size());
+  x.head(2 * n_) << y, yd;
+  if (w.size()) x.tail(w.size()) = w;
   return x;
 }
 
 Eigen::VectorXd BladeEquations::state_rate(const Eigen::VectorXd& x, double psi, const FlightState& f) const {
-  const int n = n_;
+  const int n = n_, e = extra_states();
   const Eigen::VectorXd y = x.head(n), yd = x.segment(n, n);
+  const FlightState fw = e ? with_inflow_states(f, x.segment(2 * n, e)) : FlightState();
   Eigen::VectorXd R0;
-  const Eigen::MatrixXd M = mass_matrix(y, yd, psi, f, &R0);
+  const Eigen::MatrixXd M = mass_matrix(y, yd, psi, e ? fw : f, &R0);
   Eigen::VectorXd dx(state_size());
   dx.head(n) = yd;
   dx.segment(n, n) = -M.partialPivLu().solve(R0);
+  if (e) {
+    // M_a w' = C(psi, y, y', y'') - C_ref - L^-1 w (doc/theory/dynamic-inflow.md, "The state equations").
+    const auto& q = f.inflow_states;
+    const Eigen::Vector3d w = x.segment(2 * n, 3);
+    const Eigen::Vector3d C = inflow_loads(aerodynamic_hub_loads(y, yd, dx.segment(n, n), psi, fw), psi, f);
+    dx.segment(2 * n, 3) = q.apparent_mass.partialPivLu().solve(C - q.reference - q.gain_inverse * w);
+  }
   return dx;
 }
 
@@ -445,18 +457,33 @@ Eigen::MatrixXd BladeEquations::state_jacobian(const Eigen::VectorXd& x, double 
 
 BladeEvaluation BladeEquations::evaluate_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
                                                const FlightState& f) const {
-  const int n = n_;
-  return evaluate(x.head(n), x.segment(n, n), xdot.segment(n, n), psi, f);
+  const int n = n_, e = extra_states();
+  if (!e) return evaluate(x.head(n), x.segment(n, n), xdot.segment(n, n), psi, f);
+  // With the inflow states (x of size 2n: the response without them, w = 0): R with w in the
+  // inflow, then the inflow equations' residual M_a w' + L^-1 w - (C - C_ref).
+  const Eigen::Vector3d w = x.size() > 2 * n ? Eigen::Vector3d(x.segment(2 * n, 3)) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d wd = xdot.size() > 2 * n ? Eigen::Vector3d(xdot.segment(2 * n, 3)) : Eigen::Vector3d::Zero();
+  const FlightState fw = with_inflow_states(f, w);
+  const auto& q = f.inflow_states;
+  BladeEvaluation ev = evaluate(x.head(n), x.segment(n, n), xdot.segment(n, n), psi, fw);
+  const Eigen::Vector3d C =
+      inflow_loads(aerodynamic_hub_loads(x.head(n), x.segment(n, n), xdot.segment(n, n), psi, fw), psi, f);
+  ev.residual.conservativeResize(n + 3);
+  ev.residual.tail(3) = q.apparent_mass * wd + q.gain_inverse * w - (C - q.reference);
+  return ev;
 }
 
 StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, const Eigen::VectorXd& xdot, double psi,
                                                    const FlightState& f) const {
-  const int n = n_;
+  const int n = n_, e = extra_states();
   StateLinearization s;
   s.x = x;
   s.xdot = xdot;
-  const Eigen::VectorXd y = x.head(n), yd = x.segment(n, n), ydd = xdot.segment(n, n);
-  s.blade = linearize(y, yd, ydd, psi, f);
+  if (e && x.size() == 2 * n) s.x = state(x.head(n), x.segment(n, n));  // the response without the states: w = 0
+  if (e && xdot.size() == 2 * n) s.xdot = state(xdot.head(n), xdot.segment(n, n));
+  const Eigen::VectorXd y = s.x.head(n), yd = s.x.segment(n, n), ydd = s.xdot.segment(n, n);
+  const FlightState fw = e ? with_inflow_states(f, s.x.segment(2 * n, e)) : FlightState();
+  s.blade = linearize(y, yd, ydd, psi, e ? fw : f);
   const BladeLinearization& L = s.blade;
   s.A = Eigen::MatrixXd::Zero(state_size(), state_size());
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(L.M);
@@ -464,21 +491,118 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
   s.A.block(n, 0, n, n) = -lu.solve(L.K);
   s.A.block(n, n, n, n) = -lu.solve(L.C);
   // Linear equation for the new iterate: M y'' + C y' + K y = K y_k + C y_k' + M y_k'' - R_k.
-  const Eigen::VectorXd rhs = L.K * y + L.C * yd + L.M * ydd - L.residual;
+  Eigen::VectorXd rhs = L.K * y + L.C * yd + L.M * ydd - L.residual;
   s.b = Eigen::VectorXd::Zero(state_size());
+  if (!e) {
+    s.b.segment(n, n) = L.M.partialPivLu().solve(rhs);
+    return s;
+  }
+  // The inflow states (doc/theory/dynamic-inflow.md, "Linearization"): R_w = dR/dw and the hub
+  // loads' dH/dw by central differences in w (the loads are smooth in the inflow; inertia does not
+  // depend on it, so dH/dw is the aerodynamic loads' own), the aerodynamic hub loads' derivatives in
+  // (y, y', y'') from a pass without inertia.
+  const Eigen::Vector3d w = s.x.segment(2 * n, 3);
+  Eigen::MatrixXd Rw(n, 3), Hw(6, 3);
+  for (int k = 0; k < 3; ++k) {
+    const double h = std::cbrt(1.1e-16) * std::max(0.01, std::abs(w[k]));
+    Eigen::Vector3d wp = w, wm = w;
+    wp[k] += h, wm[k] -= h;
+    Eigen::VectorXd Qp(n), Qm(n);
+    double hp[6], hm[6];
+    generalized_loads(y, yd, ydd, psi, with_inflow_states(f, wp), Qp, hp);
+    generalized_loads(y, yd, ydd, psi, with_inflow_states(f, wm), Qm, hm);
+    Rw.col(k) = -(Qp - Qm) / (2 * h);
+    for (int i = 0; i < 6; ++i) Hw(i, k) = (hp[i] - hm[i]) / (2 * h);
+  }
+  FlightState fa = fw;
+  fa.inertia_loads = false;
+  const BladeLinearization La = linearize(y, yd, ydd, psi, fa);
+  const Eigen::Matrix<double, 3, 6> P = inflow_load_map(psi, f);
+  const Eigen::MatrixXd CY = P * La.hub_jacobian;  // 3 x 3n: d C / d(y, y', y'')
+  const Eigen::Matrix3d Cw = P * Hw;
+  const auto& q = f.inflow_states;
+  const Eigen::PartialPivLU<Eigen::Matrix3d> ma(q.apparent_mass);
+  // Blade rows with R_w: y'' = -M^-1 (K y + C y' + R_w w) + b.
+  s.A.block(n, 2 * n, n, 3) = -lu.solve(Rw);
+  rhs += Rw * w;
   s.b.segment(n, n) = L.M.partialPivLu().solve(rhs);
+  // Inflow rows: M_a w1' = C_k + C_Y (Y1 - Y_k) - C_ref - L^-1 w1, with y1'' from the blade rows.
+  const Eigen::MatrixXd Cydd = CY.rightCols(n);
+  Eigen::MatrixXd G = Cydd * s.A.middleRows(n, n);  // 3 x (2n + 3)
+  G.leftCols(n) += CY.leftCols(n);
+  G.middleCols(n, n) += CY.middleCols(n, n);
+  G.rightCols(3) += Cw - q.gain_inverse;
+  s.A.bottomRows(3) = ma.solve(G);
+  const Eigen::Vector3d Ck = inflow_loads(La.hub, psi, f);
+  const Eigen::Vector3d c0 = Ck - q.reference - CY.leftCols(n) * y - CY.middleCols(n, n) * yd - Cydd * ydd -
+                             Cw * w + Cydd * s.b.segment(n, n);
+  s.b.tail(3) = ma.solve(c0);
   return s;
 }
 
 Eigen::VectorXd StateLinearization::rate(const Eigen::VectorXd& x1) const {
   const BladeLinearization& L = blade;
   const int n = static_cast<int>(L.K.rows());
+  if (x1.size() > 2 * n) return A * x1 + b;  // with extra states: the linear equations themselves
   const Eigen::VectorXd y1 = x1.head(n), yd1 = x1.segment(n, n);
   Eigen::VectorXd r(x1.size());
   r.head(n) = yd1;
   const Eigen::VectorXd rhs = L.K * (x.head(n) - y1) + L.C * (x.segment(n, n) - yd1) + L.M * xdot.segment(n, n) - L.residual;
   r.segment(n, n) = L.M.partialPivLu().solve(rhs);
   return r;
+}
+
+// ---- the inflow states (doc/theory/dynamic-inflow.md) ----
+
+std::vector<std::string> BladeEquations::exponent_labels() const {
+  std::vector<std::string> l = labels_;
+  if (inflow_states_) l.insert(l.end(), {"INFL0", "INFL1C", "INFL1S"});
+  return l;
+}
+
+FlightState BladeEquations::with_inflow_states(const FlightState& f, const Eigen::VectorXd& w) const {
+  FlightState g = f;
+  if (w.size() == 0) return g;
+  if (w.size() != 3) throw std::invalid_argument("BladeEquations: the inflow states are three");
+  if (!f.inflow_states.set())
+    throw std::invalid_argument("BladeEquations: the blade carries inflow states but the flight state has no "
+                                "inflow-state equations (FlightState::inflow_states)");
+  g.stream.inflow.d0 = w[0], g.stream.inflow.d1c = w[1], g.stream.inflow.d1s = w[2];
+  return g;
+}
+
+// The rotating hub frame (x outward along the blade at psi, y in the direction of rotation, z up)
+// to the shaft frame: (X, Y) = R(psi) (x, y). C_T = k_T F_z / (pi rho); C_c = -k_M M_Y / (pi rho) and
+// C_s = k_M M_X / (pi rho) with (M_X, M_Y) = R(psi) (M_x, M_y): the single blade's flap moment m = -M_y
+// gives (m cos psi, m sin psi) (doc/theory/dynamic-inflow.md, "Closing the single-blade problem").
+Eigen::Matrix<double, 3, 6> BladeEquations::inflow_load_map(double psi, const FlightState& f) const {
+  const double c = std::cos(psi), s = std::sin(psi), k = 1.0 / (M_PI * rotor_.air_density);
+  const auto& q = f.inflow_states;
+  Eigen::Matrix<double, 3, 6> P = Eigen::Matrix<double, 3, 6>::Zero();
+  P(0, 2) = k * q.thrust_weight;
+  // M_X = c M_x - s M_y,  M_Y = s M_x + c M_y.
+  P(1, 3) = -k * q.moment_weight * s, P(1, 4) = -k * q.moment_weight * c;
+  P(2, 3) = k * q.moment_weight * c, P(2, 4) = -k * q.moment_weight * s;
+  return P;
+}
+
+Eigen::Vector3d BladeEquations::inflow_loads(const HubLoads& a, double psi, const FlightState& f) const {
+  Eigen::Matrix<double, 6, 1> h;
+  h << a.force, a.moment;
+  return inflow_load_map(psi, f) * h;
+}
+
+HubLoads BladeEquations::aerodynamic_hub_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
+                                               const Eigen::VectorXd& ydd, double psi, const FlightState& f) const {
+  FlightState fa = f;
+  fa.inertia_loads = false;
+  Eigen::VectorXd Q;
+  double hub[6];
+  generalized_loads(y, yd, ydd, psi, fa, Q, hub);
+  HubLoads h;
+  h.force = {hub[0], hub[1], hub[2]};
+  h.moment = {hub[3], hub[4], hub[5]};
+  return h;
 }
 
 fem::FieldValues BladeEquations::deflection_at(const Eigen::VectorXd& y, double x) const {

@@ -18,8 +18,9 @@
 // see the equations only through their first-order state form
 // (doc/theory/blade-equations.md, "First-order state form"):
 //   x = (y, y', w),  x' = f(psi, x):  y' = y',  y'' = -M(y, y')^-1 R(y, y', 0),  w' = g(psi, x)
-// with w an optional block of extra states (inflow states, airfoil states) that
-// the blade may carry; none yet (extra_states() == 0).
+// with w an optional block of extra states that the blade may carry: the three
+// Pitt–Peters inflow states (AeroOptions::inflow_states; aero/dynamic_inflow.hpp,
+// doc/theory/dynamic-inflow.md), else none (extra_states() == 0).
 // (doc/theory/blade-equations.md)
 #include <Eigen/Dense>
 #include <memory>
@@ -27,6 +28,7 @@
 
 #include "ad/time_jet.hpp"
 #include "aero/airfoil_table.hpp"
+#include "aero/dynamic_inflow.hpp"
 #include "aero/section_aerodynamics.hpp"
 #include "fem/displacement_field.hpp"
 #include "fem/rotating_modes.hpp"
@@ -46,6 +48,10 @@ struct PitchControls {
 struct FlightState {
   PitchControls controls;
   aero::FreeStream stream;
+  // The inflow states' equations M w' + L^-1 w = C - C_ref (blades that carry them, AeroOptions::inflow_states).
+  aero::InflowStateEquations inflow_states;
+  // false: the aerodynamic loads alone (the inflow states' driving loads); internal to BladeEquations.
+  bool inertia_loads = true;
 };
 
 // The loads of one blade on the hub at one azimuth, in the rotating hub frame
@@ -91,6 +97,9 @@ struct AeroOptions {
   bool reverse_flow = true;                    // false: normal-flow lift over the reversed region
   bool radial_drag = false;                    // spanwise component of the profile drag
   bool aerodynamics = true;                    // false: in vacuum (checks)
+  // The three Pitt–Peters inflow states w = (lambda_0, lambda_1c, lambda_1s) in the extra-state block
+  // (perturbations about the flight state's inflow; FlightState::inflow_states gives their equations).
+  bool inflow_states = false;
 };
 
 class BladeEquations {
@@ -107,9 +116,21 @@ class BladeEquations {
   bool finite_difference() const { return fd_; }
 
   // ---- first-order state form: the solvers' interface ----
-  int extra_states() const { return 0; }
+  int extra_states() const { return inflow_states_ ? 3 : 0; }
+  // The names of the state form's degrees of freedom: the modes, then the extra states
+  // (INFL0, INFL1C, INFL1S: the inflow states), as the exponents are labelled.
+  std::vector<std::string> exponent_labels() const;
+  // The rotor loads that drive the inflow states, C = (k_T T, k_M m cos psi, k_M m sin psi), and their
+  // derivatives with respect to the blade's hub loads (force, moment) (doc/theory/dynamic-inflow.md).
+  Eigen::Vector3d inflow_loads(const HubLoads& aerodynamic, double psi, const FlightState& f) const;
+  Eigen::Matrix<double, 3, 6> inflow_load_map(double psi, const FlightState& f) const;
+  // The blade's aerodynamic hub loads alone (no inertia) at (y, y', y''), for the inflow states.
+  HubLoads aerodynamic_hub_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                                 double psi, const FlightState& f) const;
+  // The flight state with the inflow states w in its inflow (w empty: f itself).
+  FlightState with_inflow_states(const FlightState& f, const Eigen::VectorXd& w) const;
   int state_size() const { return 2 * n_ + extra_states(); }
-  // x = (y, y', w) from the modal coordinates, their rates and the extra states.
+  // x = (y, y', w) from the modal coordinates, their rates and the extra states (w empty: zero).
   Eigen::VectorXd state(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& w = {}) const;
   // x' = f(psi, x).
   Eigen::VectorXd state_rate(const Eigen::VectorXd& x, double psi, const FlightState& f) const;
@@ -180,6 +201,7 @@ class BladeEquations {
   inertia::BladeFrame frame_;
   aero::AirfoilModel airfoil_;
   bool aerodynamics_ = true;
+  bool inflow_states_ = false;
   bool fd_ = false;
   double fd_step_ = 0.0;
   // Structural operators, one per concurrent caller: set_pitch changes an operator, so each

@@ -25,18 +25,21 @@ int dominant(const std::vector<double>& p) {
 
 std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<CharacteristicExponent>& exps,
                                                        const Eigen::MatrixXd& A0, const std::vector<double>& vacuum) {
-  const int n = static_cast<int>(A0.rows()) / 2;
+  // n modes (the vacuum frequencies) and the extra first-order states (inflow states) of A0;
+  // an extra state's estimate starts at frequency 0.
+  const int n = static_cast<int>(vacuum.size()), extra = static_cast<int>(A0.rows()) - 2 * n;
   Eigen::EigenSolver<Eigen::MatrixXd> es(A0);
   // The averaged system's eigenvalues (upper half plane), and each mode's A0 frequency:
   // that of the eigenvalue it dominates most.
   std::vector<std::complex<double>> est;
   std::vector<double> mode_estimate(vacuum.begin(), vacuum.end());
-  std::vector<double> best_share(static_cast<size_t>(n), -1.0);
+  mode_estimate.resize(static_cast<size_t>(n + extra), 0.0);
+  std::vector<double> best_share(static_cast<size_t>(n + extra), -1.0);
   for (Eigen::Index i = 0; i < es.eigenvalues().size(); ++i) {
     const std::complex<double> s = es.eigenvalues()[i];
     if (s.imag() < -1e-12) continue;
     est.push_back(s);
-    const std::vector<double> p = modal_participation(es.eigenvectors().col(i), n, std::abs(s));
+    const std::vector<double> p = modal_participation(es.eigenvectors().col(i), n, std::abs(s), extra);
     const int m = dominant(p);
     if (p[static_cast<size_t>(m)] > best_share[static_cast<size_t>(m)])
       best_share[static_cast<size_t>(m)] = p[static_cast<size_t>(m)], mode_estimate[static_cast<size_t>(m)] = s.imag();
@@ -54,7 +57,7 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
       // Locked: the candidate k/2 whose dominant mode's A0 frequency is nearest.
       double best = std::numeric_limits<double>::max(), freq = locked_frequency(c, 0.0);
       for (double f = locked_frequency(c, 0.0); f <= top + 1.0; f += 1.0) {
-        const std::vector<double> p = modal_participation(c.eigenvector, n, std::hypot(re, f));
+        const std::vector<double> p = modal_participation(c.eigenvector, n, std::hypot(re, f), extra);
         const double d = std::abs(f - mode_estimate[static_cast<size_t>(dominant(p))]);
         if (d < best) best = d, freq = f;
       }
@@ -72,7 +75,7 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
         }
       id.frequency = freq;
     }
-    id.participation = modal_participation(c.eigenvector, n, std::hypot(re, id.frequency));
+    id.participation = modal_participation(c.eigenvector, n, std::hypot(re, id.frequency), extra);
     id.mode = dominant(id.participation);
     out.push_back(std::move(id));
   }

@@ -28,8 +28,9 @@ bool is_real_multiplier(const CharacteristicExponent& c);
 
 // All exponents, identified: frequency resolved (with its sign: the conjugate
 // member of a pair has the negative one), participation, dominant mode.
-// `A0`: the averaged system (2n x 2n); `vacuum`: the basis' rotating frequencies
-// (the estimate of a mode that no eigenvalue of A0 is dominated by).
+// `A0`: the averaged system (2n + e square: e extra first-order states, e.g. the inflow states,
+// which get participations of their own after the n modes); `vacuum`: the basis' n rotating
+// frequencies (the estimate of a mode that no eigenvalue of A0 is dominated by; 0 for an extra state).
 std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<CharacteristicExponent>& exps,
                                                        const Eigen::MatrixXd& A0, const std::vector<double>& vacuum);
 

@@ -67,13 +67,17 @@ std::vector<IdentifiedExponent> identify_modes(const std::vector<CharacteristicE
   return out;
 }
 
-std::vector<double> modal_participation(const Eigen::VectorXcd& x, int n, double scale) {
+std::vector<double> modal_participation(const Eigen::VectorXcd& x, int n, double scale, int extra) {
   scale = std::max(scale, 1e-12);
-  std::vector<double> p(static_cast<size_t>(n));
+  std::vector<double> p(static_cast<size_t>(n + extra));
   double sum = 0.0;
   for (int j = 0; j < n; ++j) {
     p[static_cast<size_t>(j)] = std::norm(x[j]) + std::norm(x[n + j]) / (scale * scale);
     sum += p[static_cast<size_t>(j)];
+  }
+  for (int k = 0; k < extra; ++k) {
+    p[static_cast<size_t>(n + k)] = std::norm(x[2 * n + k]);
+    sum += p[static_cast<size_t>(n + k)];
   }
   for (auto& v : p) v /= sum > 0 ? sum : 1.0;
   return p;

@@ -295,7 +295,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);
         fp.timing.stability_cpu = stability_clock.cpu();
         fp.timing.stability_wall = stability_clock.wall();
-        if (!previous.empty()) s.modes = mode_exponents(s.all, eq.mode_labels(), &previous);
+        if (!previous.empty()) s.modes = mode_exponents(s.all, s.labels, &previous);
         previous = s.modes;
         fp.stability = std::move(s);
       } catch (const std::exception& e) {

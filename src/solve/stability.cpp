@@ -112,7 +112,7 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
 StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
                                   const StabilityOptions& o) {
   StabilityResult s;
-  s.labels = eq.mode_labels();
+  s.labels = eq.exponent_labels();  // the modes, then the inflow states
   if (o.route == StabilityRoute::Automatic) {
     // doc/theory/constant-coefficient-exponents.md: time invariant, so eta = eig(A).
     s.route_note = axisymmetry_violation(f);
@@ -121,7 +121,7 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
       if (c.constant) {
         s.route = "eigenvalues of the constant A (axisymmetric condition)";
         s.all = identify_all_exponents(constant_system_exponents(c.A), c.A, eq.mode_frequencies());
-        s.modes = mode_exponents(s.all, eq.mode_labels());
+        s.modes = mode_exponents(s.all, s.labels);
         return s;
       }
       s.route_note = c.reason;
@@ -140,7 +140,7 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
   for (const auto& a : A) A0 += a / static_cast<double>(A.size());
   s.steps = T.steps;
   s.all = identify_all_exponents(characteristic_exponents(T.phi), A0, eq.mode_frequencies());
-  s.modes = mode_exponents(s.all, eq.mode_labels());
+  s.modes = mode_exponents(s.all, s.labels);
   return s;
 }
 

@@ -1,0 +1,81 @@
+#pragma once
+// Pitt–Peters dynamic inflow (Pitt & Peters 1981; the wake-skew L matrix of Peters & HaQuang
+// 1988), in the fixed (shaft) frame, nondimensional by Omega R and time psi = Omega t:
+//
+//   M lambda' + L^-1 lambda = C,   lambda = (lambda_0, lambda_1c, lambda_1s),  C = (C_T, C_c, C_s),
+//
+// the induced inflow lambda_0 + lambda_1c r cos psi + lambda_1s r sin psi driven by the rotor's
+// aerodynamic thrust C_T and the first moments of its thrust
+//   C_c = sum_blades int r dT cos psi_k / (rho pi R^3 (Omega R)^2)  (= -M_Y of the shaft frame: more thrust aft)
+//   C_s = sum_blades int r dT sin psi_k / (rho pi R^3 (Omega R)^2)  (=  M_X of the shaft frame: more thrust on the advancing side)
+// (Peters' C_L, C_M are the aircraft roll and pitch moments, C_L = -C_s, C_M = -C_c; with these signs
+// M is positive and L = Lbar / V with
+//   M = diag(8 / (3 pi), 16 / (45 pi), 16 / (45 pi)),
+//   Lbar = [ 1/2                 -15 pi/64 tan(chi/2)        0                 ]
+//          [ 15 pi/64 tan(chi/2)  4 cos chi / (1 + cos chi)  0                 ]
+//          [ 0                    0                          4 / (1 + cos chi) ],
+// chi = atan(mu / lambda) the wake skew, V = (mu^2 + lambda (lambda + lambda_i)) / sqrt(mu^2 + lambda^2)
+// the mass-flow parameter of a perturbation, V_T = sqrt(mu^2 + lambda^2) the total flow of the steady
+// thrust row. (doc/theory/dynamic-inflow.md)
+#include <Eigen/Dense>
+#include <complex>
+#include <vector>
+
+namespace imra::aero {
+
+// The flow through the disk: in-plane advance ratio mu, total inflow lambda (positive down, free
+// stream's part included) and its induced part lambda_i.
+struct DiskFlow {
+  double mu = 0.0, lambda = 0.0, lambda_i = 0.0;
+};
+
+double wake_skew(const DiskFlow& f);        // chi = atan2(mu, lambda), rad
+double total_flow(const DiskFlow& f);       // V_T = sqrt(mu^2 + lambda^2)
+double mass_flow(const DiskFlow& f);        // V = (mu^2 + lambda (lambda + lambda_i)) / V_T
+
+Eigen::Matrix3d pitt_peters_apparent_mass();        // M
+Eigen::Matrix3d pitt_peters_gain_shape(double chi);  // Lbar(chi): L = Lbar / V
+
+// The perturbation model about a steady flow: M, L = Lbar / V, L^-1 and the time constants.
+struct PittPeters {
+  DiskFlow flow;
+  double chi = 0.0, VT = 0.0, V = 0.0;
+  Eigen::Matrix3d M = Eigen::Matrix3d::Zero(), L = Eigen::Matrix3d::Zero(), L_inverse = Eigen::Matrix3d::Zero();
+  // The exponents of the free inflow, M w' + L^-1 w = 0: the eigenvalues of -(L M)^-1, per rev (time
+  // psi), sorted by real part, least damped first. Their time constants -1 / Re: in hover
+  // tau_0 = 4 / (3 pi V) and tau_c = tau_s = 32 / (45 pi V); in forward flight the lambda_0 - lambda_1c pair
+  // may be complex (L is not symmetric in these signs).
+  std::vector<std::complex<double>> exponents() const;
+};
+// Throws std::invalid_argument when V <= 0 (no flow through the disk: no momentum inflow).
+PittPeters pitt_peters(const DiskFlow& f);
+
+// The steady nonlinear model: diag(V_T, V, V) Lbar(chi)^-1 lambda = C with lambda the induced
+// states and the flow from mu, the free stream's inflow mu_z and lambda_0 itself (lambda = mu_z + lambda_0):
+//   lambda = Lbar(chi) diag(1 / V_T, 1 / V, 1 / V) C,
+// solved for lambda_0 by Newton's method with numerical slope (the other two states follow).
+// With C = (C_T, 0, 0) in hover: lambda_0 = sqrt(C_T / 2); with C_c = 0 in forward flight the
+// thrust row is Glauert's equation. Throws std::runtime_error if it does not converge.
+struct SteadyInflow {
+  Eigen::Vector3d lambda = Eigen::Vector3d::Zero();
+  int iterations = 0;
+  double residual = 0.0;
+};
+SteadyInflow steady_pitt_peters(double mu, double mu_z, const Eigen::Vector3d& loads);
+
+// The inflow states of the blade equations (solve/blade_equations.hpp, the extra-state block):
+// perturbations of (lambda_0, lambda_1c, lambda_1s) about the trim's inflow, with
+//   M w' + L^-1 w = C(psi) - C_ref,
+// the rotor loads C closed from the one blade's aerodynamic thrust T and flap moment m about the
+// hub at its azimuth psi (per rho pi R^2 (Omega R)^2 and rho pi R^3 (Omega R)^2):
+//   C = (k_T T, k_M m cos psi, k_M m sin psi)
+// (doc/theory/dynamic-inflow.md, "Closing the single-blade problem").
+struct InflowStateEquations {
+  Eigen::Matrix3d apparent_mass = Eigen::Matrix3d::Zero();  // M (zero: not set)
+  Eigen::Matrix3d gain_inverse = Eigen::Matrix3d::Zero();   // L^-1
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();      // C_ref: the rotor loads of the response
+  double thrust_weight = 0.0, moment_weight = 0.0;          // k_T, k_M
+  bool set() const { return apparent_mass(0, 0) > 0.0; }
+};
+
+}  // namespace imra::aero
