@@ -54,6 +54,7 @@ add_library(imra_core
   solve/time_integration.cpp
   solve/forward_flight.cpp
   solve/hub_loads.cpp
+  solve/dynamic_inflow_point.cpp
   fem/displacement_field.cpp
   aero/inflow.cpp
   aero/dynamic_inflow.cpp

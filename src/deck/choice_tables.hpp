@@ -132,6 +132,20 @@ inline const ChoiceTable<model::StabilityRoute>& stability_route_choices() {
   return t;
 }
 
+inline const ChoiceTable<model::DynamicInflowModel>& dynamic_inflow_choices() {
+  static const ChoiceTable<model::DynamicInflowModel> t{
+      "DYNINF", "MODEL", {{"NONE", model::DynamicInflowModel::None}, {"PITT", model::DynamicInflowModel::PittPeters}}};
+  return t;
+}
+inline const ChoiceTable<model::InflowClosure>& inflow_closure_choices() {
+  static const ChoiceTable<model::InflowClosure> t{"DYNINF",
+                                                   "CLOSURE",
+                                                   {{"CYCLIC", model::InflowClosure::Cyclic},
+                                                    {"COLLECT", model::InflowClosure::Collective},
+                                                    {"COINC", model::InflowClosure::Coincident}}};
+  return t;
+}
+
 // SUBCASE: the same choices as STRUCT PATH, SECTION WARPING and SHEAR (a blank field keeps the deck's).
 inline const ChoiceTable<model::StructuralPath>& subcase_path_choices() {
   static const ChoiceTable<model::StructuralPath> t{"SUBCASE", "PATH", path_choices().entries};
@@ -166,7 +180,8 @@ inline std::vector<ChoiceTableTexts> all_choice_tables() {
           texts_of(trim_target_choices()),     texts_of(inflow_choices()),
           texts_of(response_method_choices()), texts_of(sweep_parameter_choices()),
           texts_of(stability_route_choices()), texts_of(subcase_path_choices()),
-          texts_of(subcase_warping_choices()), texts_of(subcase_shear_table_choices())};
+          texts_of(subcase_warping_choices()), texts_of(subcase_shear_table_choices()),
+          texts_of(dynamic_inflow_choices()),  texts_of(inflow_closure_choices())};
 }
 
 }  // namespace imra::deck

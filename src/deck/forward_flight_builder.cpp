@@ -25,7 +25,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
       diag.error(c->where, std::string(name) + " needs a TRIM card (it belongs to the forward-flight analysis)",
                  static_cast<int>(std::string(name).size()));
   };
-  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP", "HUBLOAD"}) unused_without_trim(n);
+  for (const char* n : {"CONTROL", "PERIOD", "FLOQUET", "AIRFOIL", "SWEEP", "HUBLOAD", "DYNINF"}) unused_without_trim(n);
   if (!trim) return;
   ff.requested = true;
   const Card* flight = deck.first("FLIGHT");
@@ -108,6 +108,23 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     ff.stability.requested = true;
     ff.stability.tolerance = f->real("TOL");
     ff.stability.route = choose(*f, stability_route_choices());
+  }
+  if (const Card* d = deck.first("DYNINF")) {
+    model::DynamicInflowSpec& di = ff.dynamic_inflow;
+    di.model = choose(*d, dynamic_inflow_choices());
+    di.closure = choose(*d, inflow_closure_choices());
+    di.mass_scale = d->real("MSCALE");
+    // The inflow states are perturbations of momentum inflow: V, the mass-flow parameter, needs it
+    // (doc/theory/dynamic-inflow.md).
+    if (di.active() && t.inflow != model::InflowModel::Uniform && t.inflow != model::InflowModel::Drees)
+      diag.error((*d)["MODEL"].where,
+                 d->describe("MODEL") + " = PITT needs momentum inflow (TRIM INFLOW = UNIFORM or DREES), not INFLOW = " +
+                     trim->text("INFLOW") + ": the inflow states are perturbations of the momentum inflow",
+                 (*d)["MODEL"].width);
+    if (di.active() && !deck.first("FLOQUET"))
+      diag.warning((*d)["MODEL"].where,
+                   d->describe("MODEL") + " = PITT acts on the stability analysis only, and the deck has no FLOQUET card",
+                   (*d)["MODEL"].width);
   }
   if (const Card* a = deck.first("AIRFOIL")) {
     ff.aero.tip_loss = a->real("TIPLOSS");

@@ -77,6 +77,24 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                 choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
                     .def("AUTO")}});
 
+  r.push_back({"DYNINF", "Dynamic inflow: Pitt-Peters inflow states in the stability analysis.",
+               "MODEL PITT adds the three Pitt-Peters inflow states lambda_0, lambda_1c, lambda_1s (fixed frame; Pitt & "
+               "Peters 1981, the wake-skew L matrix of Peters & HaQuang 1988) to the blade equations linearized for "
+               "the FLOQUET analysis: perturbations about the trim's momentum inflow (TRIM INFLOW UNIFORM or DREES), "
+               "M lambda' + L^-1 lambda = C, driven by the rotor's aerodynamic thrust and first moments of thrust. The "
+               "trim and the periodic response are those without the card (their inflow is the steady part). "
+               "CLOSURE: how the rotor loads are made from the one blade's thrust T and flap moment m at its azimuth "
+               "psi, C = (k_T T, k_M m cos psi, k_M m sin psi): CYCLIC (0, N/2), the cyclic mode group (regressive and "
+               "progressive modes); COLLECT (N, 0), the collective group; COINC (N, N), N blades at the same azimuth. "
+               "MSCALE multiplies the apparent mass M (1: Pitt-Peters; small values approach the quasi-static "
+               "inflow). The three inflow exponents are listed as INFL0, INFL1C, INFL1S "
+               "(doc/theory/dynamic-inflow.md). Default: no card, no inflow states.",
+               CardKind::Data, false, 0,
+               {choice("MODEL", {"NONE", "PITT"}, "Dynamic inflow model.").def("NONE"),
+                choice("CLOSURE", {"CYCLIC", "COLLECT", "COINC"}, "Rotor loads from the one blade's (mode group).")
+                    .def("CYCLIC"),
+                real("MSCALE", D::None, "Factor on the Pitt-Peters apparent mass M.").def("1.0").gt(0).le(10)}});
+
   r.push_back({"HUBLOAD", "Vibratory hub loads of the N-bladed rotor.",
                "For every converged forward-flight point: the blade's root loads over the azimuth (rotating hub "
                "frame), the hub loads of the N identical blades in the shaft frame over the azimuth, their steady "

@@ -74,6 +74,29 @@ struct HubLoadsSpec {
   int multiples = 3;  // the pN/rev harmonics reported, p = 1..multiples
 };
 
+// DYNINF card: Pitt–Peters dynamic inflow states in the stability problem (doc/theory/dynamic-inflow.md).
+// The closure of the single-blade problem: the rotor loads that drive the inflow from the one blade's
+// thrust T and flap moment m at its azimuth, C = (k_T T, k_M m cos psi, k_M m sin psi):
+//   Coincident (k_T, k_M) = (N, N):    N blades at the reference blade's azimuth (a one-bladed rotor of N times the loads);
+//   Collective (N, 0):                 the collective mode group (all blades alike; exact in hover);
+//   Cyclic     (0, N / 2):             the cyclic mode group (exact in the quasi-static hover limit).
+enum class DynamicInflowModel { None, PittPeters };
+enum class InflowClosure { Coincident, Collective, Cyclic };
+struct DynamicInflowSpec {
+  DynamicInflowModel model = DynamicInflowModel::None;
+  InflowClosure closure = InflowClosure::Cyclic;
+  double mass_scale = 1.0;  // factor on the apparent mass M (1: Pitt–Peters; small: the quasi-static limit)
+  bool active() const { return model != DynamicInflowModel::None; }
+};
+inline const char* inflow_closure_name(InflowClosure c) {
+  switch (c) {
+    case InflowClosure::Coincident: return "coincident blades (k_T = N, k_M = N)";
+    case InflowClosure::Collective: return "collective group (k_T = N, k_M = 0)";
+    case InflowClosure::Cyclic: return "cyclic group (k_T = 0, k_M = N/2)";
+  }
+  return "?";
+}
+
 enum class SweepParameter { AdvanceRatio, Weight, PlyAngle, Path, Density };
 struct SweepSpec {
   SweepParameter parameter = SweepParameter::AdvanceRatio;
@@ -89,6 +112,7 @@ struct ForwardFlightCase {
   StabilitySpec stability;
   AeroSpec aero;
   HubLoadsSpec hub_loads;
+  DynamicInflowSpec dynamic_inflow;
   std::optional<SweepSpec> sweep;
 };
 

@@ -191,6 +191,50 @@ std::string sweep_label(const std::string& p) {
   return "structural path";
 }
 
+
+// DYNINF: the Pitt-Peters model of a point and its steady-inflow check (doc/theory/dynamic-inflow.md).
+void dynamic_inflow_listing(std::ostringstream& o, const solve::FlightPoint& p) {
+  const solve::DynamicInflowPoint& d = *p.inflow;
+  const aero::PittPeters& m = d.model;
+  o << "  point " << p.label << "   closure: " << model::inflow_closure_name(d.spec.closure)
+    << fmt::format(", apparent mass x {:.4g}\n", d.spec.mass_scale);
+  o << fmt::format("    wake skew chi {:10.4f} deg   V_T {:12.6e}   V (mass flow) {:12.6e}\n", m.chi * kDeg, m.VT, m.V);
+  o << fmt::format("    M diag        {:12.6e} {:12.6e} {:12.6e}\n", m.M(0, 0), m.M(1, 1), m.M(2, 2));
+  for (int i = 0; i < 3; ++i)
+    o << fmt::format("    L row {}       {:12.6e} {:12.6e} {:12.6e}\n", i, m.L(i, 0), m.L(i, 1), m.L(i, 2));
+  o << "    free-inflow exponents (per rev)";
+  for (const auto& e : m.exponents()) o << fmt::format("  {:.6f}{:+.6f}i", e.real(), e.imag());
+  o << "\n";
+  o << "    states                 lambda_0       lambda_1c      lambda_1s\n";
+  o << fmt::format("    trim inflow       {:14.6e} {:14.6e} {:14.6e}\n", d.trim_states[0], d.trim_states[1], d.trim_states[2]);
+  o << fmt::format("    steady P-P        {:14.6e} {:14.6e} {:14.6e}   (of the mean loads below)\n", d.steady_states[0],
+                   d.steady_states[1], d.steady_states[2]);
+  o << fmt::format("    mean loads C_T, C_c, C_s {:14.6e} {:14.6e} {:14.6e}\n", d.mean_loads[0], d.mean_loads[1],
+                   d.mean_loads[2]);
+}
+
+nlohmann::json dynamic_inflow_json(const solve::DynamicInflowPoint& d) {
+  const aero::PittPeters& m = d.model;
+  auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); };
+  nlohmann::json L = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) L.push_back(vec(m.L.row(i).transpose()));
+  nlohmann::json ex = nlohmann::json::array();
+  for (const auto& e : m.exponents()) ex.push_back({{"real", e.real()}, {"imag", e.imag()}});
+  return {{"model", "Pitt-Peters"},
+          {"states", {"lambda_0", "lambda_1c", "lambda_1s"}},
+          {"closure", model::inflow_closure_name(d.spec.closure)},
+          {"closure_weights", {d.equations.thrust_weight, d.equations.moment_weight}},
+          {"mass_scale", d.spec.mass_scale},
+          {"wake_skew_deg", m.chi * kDeg},
+          {"V_T", m.VT},
+          {"V", m.V},
+          {"M_diagonal", {m.M(0, 0), m.M(1, 1), m.M(2, 2)}},
+          {"L", L},
+          {"free_inflow_exponents", ex},
+          {"trim_states", vec(d.trim_states)},
+          {"steady_states", vec(d.steady_states)},
+          {"mean_loads", vec(d.mean_loads)}};
+}
 }  // namespace
 
 int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac, const solve::ForwardFlightResults& r,
@@ -320,10 +364,20 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       exponents_table(o, *p.stability);
     }
   }
+  if (ff.dynamic_inflow.active()) {
+    heading(o, std::to_string(n++) +
+                   ". DYNAMIC INFLOW (Pitt-Peters states lambda_0, lambda_1c, lambda_1s of the stability analysis)");
+    o << "  M lambda' + L^-1 lambda = C - C_ref; perturbations about the trim's inflow (doc/theory/dynamic-inflow.md)\n";
+    for (const auto& p : r.points)
+      if (p.inflow) dynamic_inflow_listing(o, p);
+  }
   if (r.sweep) {
     heading(o, std::to_string(n++) + ". SWEEP OF " + r.sweep_parameter + " (" + sweep_label(r.sweep_parameter) + ")");
     o << "  value       status              ";
-    for (const auto& m : r.mode_labels) o << m << std::string(m.size() < 12 ? 12 - m.size() : 1, ' ');
+    std::vector<std::string> columns = r.mode_labels;  // with DYNINF: the inflow states' rows too
+    for (const auto& p : r.points)
+      if (p.stability && p.stability->labels.size() > columns.size()) columns = p.stability->labels;
+    for (const auto& m : columns) o << m << std::string(m.size() < 12 ? 12 - m.size() : 1, ' ');
     o << "   (Re eta, 1/rev)\n";
     for (const auto& p : r.points) {
       o << "  " << fmt::format("{:<10.4f}", p.value) << "  " << p.status << std::string(p.status.size() < 18 ? 18 - p.status.size() : 1, ' ');
@@ -464,6 +518,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
     if (ac.report_timing) resp["timing"] = timing_json(*p);
     j["response"] = resp;
     if (p->hub) j["hub_loads"] = hub_loads_json(*p->hub);
+    if (p->inflow) j["dynamic_inflow"] = dynamic_inflow_json(*p->inflow);
     if (first->stability)
       j["stability"] = {{"converged", true},
                         {"route", first->stability->route},
@@ -480,6 +535,7 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
       if (q.stability) e["all"] = all_exponents_json(*q.stability);
       if (ac.report_timing) e["timing"] = timing_json(q);
       if (q.hub) e["hub_loads"] = hub_harmonics_json(*q.hub);
+      if (q.inflow) e["dynamic_inflow"] = dynamic_inflow_json(*q.inflow);
       pts.push_back(e);
     }
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"label", sweep_label(r.sweep_parameter)}, {"points", pts}};

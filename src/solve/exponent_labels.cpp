@@ -62,6 +62,26 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
         if (d < best) best = d, freq = f;
       }
       id.frequency = freq;
+    } else if (extra > 0) {
+      // With extra states the average A0 decouples the fixed-frame inflow states (their coupling
+      // goes as cos psi, sin psi), so its eigenvalues are poor estimates of the coupled exponents'
+      // damping (doc/theory/dynamic-inflow.md, "Exponents and labels"): the A0 frequency nearest its
+      // own by frequency alone, on either branch; but an exponent that is then dominated by an inflow
+      // state takes that state's A0 frequency.
+      double best = std::numeric_limits<double>::max(), freq = im;
+      for (const auto& s : est)
+        for (double sign : {1.0, -1.0}) {
+          const double f = resolve_frequency(im, sign * s.imag());
+          const double d = std::abs(sign * f - s.imag());
+          if (d < best) best = d, freq = f;
+        }
+      const int m = dominant(modal_participation(c.eigenvector, n, std::hypot(re, freq), extra));
+      if (m >= n) {
+        const double w = mode_estimate[static_cast<size_t>(m)];
+        const double a = resolve_frequency(im, w), b = resolve_frequency(im, -w);
+        freq = std::abs(a - w) <= std::abs(b + w) ? a : b;
+      }
+      id.frequency = freq;
     } else {
       // Against the nearest A0 eigenvalue s, on either branch: Im(eta) + k near +Im s (this
       // member is the upper one) or near -Im s (it is the conjugate); the two members

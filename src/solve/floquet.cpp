@@ -76,7 +76,8 @@ std::vector<double> modal_participation(const Eigen::VectorXcd& x, int n, double
     sum += p[static_cast<size_t>(j)];
   }
   for (int k = 0; k < extra; ++k) {
-    p[static_cast<size_t>(n + k)] = std::norm(x[2 * n + k]);
+    // An inflow state acts like a velocity (the normal velocity U_P): weighted as the rates are.
+    p[static_cast<size_t>(n + k)] = std::norm(x[2 * n + k]) / (scale * scale);
     sum += p[static_cast<size_t>(n + k)];
   }
   for (auto& v : p) v /= sum > 0 ? sum : 1.0;

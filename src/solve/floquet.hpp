@@ -55,7 +55,8 @@ double resolve_frequency(double imaginary_part, double estimate, double period =
 // p_j = (|x_j|^2 + |x_{n+j}|^2 / |eta|^2) / sum, and its frequency resolved
 // against that mode's rotating frequency.
 // Modal participation of an eigenvector x = (y, ydot, w) over n modes and the `extra` first-order
-// states w (inflow states): p_j = |x_j|^2 + |x_{n+j}|^2 / scale^2 (j < n), p_{n+k} = |w_k|^2,
+// states w (inflow states): p_j = |x_j|^2 + |x_{n+j}|^2 / scale^2 (j < n), p_{n+k} = |w_k|^2 / scale^2 (an inflow
+// state acts like a velocity),
 // normalised to sum 1 (scale ~ |eta|).
 std::vector<double> modal_participation(const Eigen::VectorXcd& x, int n, double scale, int extra = 0);
 

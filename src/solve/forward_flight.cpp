@@ -292,7 +292,19 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         so.route = ff.stability.route;
         so.parallel = &par;
         const Stopwatch stability_clock;
-        StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);
+        // DYNINF: the blade with the Pitt-Peters inflow states, linearized about the same response
+        // (doc/theory/dynamic-inflow.md, "Trim, response and stability").
+        std::unique_ptr<BladeEquations> with_inflow;
+        FlightState stability_flight = fp.flight;
+        if (ff.dynamic_inflow.active()) {
+          AeroOptions ai = ao;
+          ai.inflow_states = true;
+          with_inflow = std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, ai);
+          fp.inflow = dynamic_inflow_point(*with_inflow, fp.flight, fp.response, ff.dynamic_inflow);
+          stability_flight.inflow_states = fp.inflow->equations;
+        }
+        StabilityResult s =
+            floquet_stability(with_inflow ? *with_inflow : eq, stability_flight, fp.response, so);
         fp.timing.stability_cpu = stability_clock.cpu();
         fp.timing.stability_wall = stability_clock.wall();
         if (!previous.empty()) s.modes = mode_exponents(s.all, s.labels, &previous);

@@ -16,6 +16,7 @@
 #include "solve/periodic_response.hpp"
 #include "solve/stability.hpp"
 #include "solve/harmonic_balance_trim.hpp"
+#include "solve/dynamic_inflow_point.hpp"
 #include "solve/hub_loads.hpp"
 #include "solve/trim.hpp"
 
@@ -52,6 +53,7 @@ struct FlightPoint {
   std::optional<VibratoryHubLoads> hub;  // HUBLOAD card: the vibratory hub loads
   std::vector<CrossCheck> checks;
   std::optional<StabilityResult> stability;
+  std::optional<DynamicInflowPoint> inflow;  // DYNINF card: the inflow states of the stability analysis
   // Timing (std::clock CPU time of the process, all threads, and wall time), seconds: the periodic
   // response (every call of the deck's method, the trim corrections included) and its iteration
   // count (quasilinearization: QL iterations), the Floquet stability, and the whole point.

@@ -89,7 +89,10 @@ int main(int argc, char** argv) {
     }
     std::map<std::string, nlohmann::json> others;
     auto table = [&](const std::string& name) -> const ReferenceTable& {
-      if (!tables.count(name)) tables.emplace(name, read_reference_table(ref_dir, name));
+      // "./name": a table beside the case (a regression baseline), else reference/name.csv.
+      if (!tables.count(name))
+        tables.emplace(name, name.rfind("./", 0) == 0 ? read_reference_table(dir, name.substr(2))
+                                                      : read_reference_table(ref_dir, name));
       return tables.at(name);
     };
     auto reference = [&](const Check& k) -> const ReferenceValue& {

@@ -1,0 +1,36 @@
+#pragma once
+// The Pitt–Peters inflow states of one flight point (DYNINF card; doc/theory/dynamic-inflow.md):
+// the perturbation model about the point's trimmed momentum inflow, the closure's loads, and the
+// steady inflow the rotor's mean loads give (the check that the steady part is the trim's inflow).
+#include <Eigen/Dense>
+#include <string>
+
+#include "aero/dynamic_inflow.hpp"
+#include "model/forward_flight.hpp"
+#include "solve/blade_equations.hpp"
+#include "solve/periodic_response.hpp"
+
+namespace imra::solve {
+
+struct DynamicInflowPoint {
+  model::DynamicInflowSpec spec;
+  aero::PittPeters model;                 // M (times MSCALE), L = Lbar / V about the trim's flow
+  aero::InflowStateEquations equations;   // what the stability's flight state carries
+  // The mean over the response of the rotor's aerodynamic loads (C_T, C_c, C_s): N times the mean of
+  // the blade's thrust and resolved flap moment (exact for N identical blades in periodic motion).
+  Eigen::Vector3d mean_loads = Eigen::Vector3d::Zero();
+  // The trim's induced inflow as states: lambda_i (1, kx, ky) (uniform or Drees).
+  Eigen::Vector3d trim_states = Eigen::Vector3d::Zero();
+  // The steady Pitt–Peters inflow of mean_loads (aero::steady_pitt_peters).
+  Eigen::Vector3d steady_states = Eigen::Vector3d::Zero();
+};
+
+// `eq`: the blade equations with the inflow states (AeroOptions::inflow_states); `f`: the trimmed
+// flight state; `r`: the periodic response (without the states).
+DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
+                                        const model::DynamicInflowSpec& spec);
+
+// The closure weights (k_T, k_M) of a closure for N blades.
+Eigen::Vector2d closure_weights(model::InflowClosure c, int n_blades);
+
+}  // namespace imra::solve
