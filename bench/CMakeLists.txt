@@ -16,6 +16,7 @@ set(IMRA_BENCHMARKS
   imra_bench_modal_growth    # modal_growth_bench.cpp
   imra_bench_hover_eigen     # hover_eigen_bench.cpp
   imra_bench_threads         # threads_bench.cpp
+  imra_bench_dynamic_inflow  # dynamic_inflow_bench.cpp
 )
 
 add_executable(imra_bench_structure EXCLUDE_FROM_ALL structural_operator_bench.cpp)
@@ -34,6 +35,10 @@ target_link_libraries(imra_bench_hover_eigen PRIVATE imra_core benchmark::benchm
 add_executable(imra_bench_threads EXCLUDE_FROM_ALL threads_bench.cpp)
 target_link_libraries(imra_bench_threads PRIVATE imra_app benchmark::benchmark)
 target_compile_definitions(imra_bench_threads PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(imra_bench_dynamic_inflow EXCLUDE_FROM_ALL dynamic_inflow_bench.cpp)
+target_link_libraries(imra_bench_dynamic_inflow PRIVATE imra_app benchmark::benchmark)
+target_compile_definitions(imra_bench_dynamic_inflow PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_custom_target(benchmarks DEPENDS ${IMRA_BENCHMARKS}
                   COMMENT "Benchmarks built in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

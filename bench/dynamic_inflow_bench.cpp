@@ -1,0 +1,113 @@
+// Dynamic inflow (doc/theory/dynamic-inflow.md): the cost of a stability point of the main job,
+// decks/baseline.deck (6 modes, fully implicit path, mu = 0.3, propulsive trim with uniform
+// momentum inflow, QL on 72 azimuths, Floquet), without and with the three Pitt-Peters inflow
+// states (DYNINF PITT, CYCLIC closure), side by side, on one thread. The setup (not timed) reads
+// the deck, tunes the blade, computes its rotating modes and the converged point.
+//   BM_InflowStateMatrices/states:S  state_matrices at the 72 azimuths of the converged response
+//                                    (S = 0: 2n = 12 states; S = 3: 2n + 3 = 15, the inflow blocks)
+//   BM_InflowFloquet/states:S        floquet_stability on the converged response (72 linearizations +
+//                                    the transition matrix of 12 or 15 columns)
+//   BM_InflowStabilityPoint/states:S solve_forward_flight of the deck's point (trim + QL + Floquet)
+// Wall-clock (real) time; the CPU time of the whole process is reported beside it.
+#include <benchmark/benchmark.h>
+
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "app/run_case.hpp"
+#include "solve/dynamic_inflow_point.hpp"
+#include "solve/forward_flight.hpp"
+#include "solve/frequency_tuning.hpp"
+#include "solve/parallel_equations.hpp"
+#include "solve/quasilinearization.hpp"
+#include "solve/stability.hpp"
+
+#ifndef IMRA_SOURCE_DIR
+#error "IMRA_SOURCE_DIR must name the source tree (bench/CMakeLists.txt)"
+#endif
+
+namespace {
+
+using namespace imra;
+
+struct Setup {
+  model::AnalysisCase ac;
+  fem::ModalSolution modes;
+  std::vector<int> basis;
+  solve::FlightPoint point;
+  std::unique_ptr<solve::BladeEquations> eq, eq_states;
+  solve::FlightState flight_states;  // the point's flight state with the inflow-state equations
+};
+
+const Setup& setup() {
+  static std::unique_ptr<Setup> s;
+  if (s) return *s;
+  s = std::make_unique<Setup>();
+  auto loaded = app::load_case(std::string(IMRA_SOURCE_DIR) + "/decks/baseline.deck", std::cerr);
+  if (!loaded) throw std::runtime_error("inflow bench: decks/baseline.deck did not load");
+  s->ac = std::move(loaded->second);
+  if (!solve::tune_frequencies(s->ac.rotor, s->ac.tune, s->ac.n_elements, s->ac.modes.pitch).converged)
+    throw std::runtime_error("inflow bench: TUNE did not converge");
+  s->modes = fem::rotating_modes(s->ac.rotor, s->ac.n_elements, s->ac.modes.pitch);
+  s->basis = fem::select_modal_basis(s->modes, s->ac.modes);
+  s->ac.threads = 1;
+  solve::ForwardFlightResults r = solve::solve_forward_flight(s->ac, s->ac.rotor, s->modes, s->basis);
+  if (r.points.size() != 1 || !r.points.front().ok()) throw std::runtime_error("inflow bench: the point failed");
+  s->point = std::move(r.points.front());
+  solve::AeroOptions ao;
+  s->eq = std::make_unique<solve::BladeEquations>(s->ac.rotor, s->modes, s->basis, s->ac.n_elements, s->ac.structure,
+                                                  ao);
+  ao.inflow_states = true;
+  s->eq_states = std::make_unique<solve::BladeEquations>(s->ac.rotor, s->modes, s->basis, s->ac.n_elements,
+                                                         s->ac.structure, ao);
+  model::DynamicInflowSpec spec;
+  spec.model = model::DynamicInflowModel::PittPeters;
+  s->flight_states = s->point.flight;
+  s->flight_states.inflow_states =
+      solve::dynamic_inflow_point(*s->eq_states, s->point.flight, s->point.response, spec).equations;
+  return *s;
+}
+
+const solve::BladeEquations& equations(const Setup& s, int states) { return states ? *s.eq_states : *s.eq; }
+const solve::FlightState& flight(const Setup& s, int states) { return states ? s.flight_states : s.point.flight; }
+
+void bm_state_matrices(benchmark::State& st) {
+  const Setup& s = setup();
+  const int k = static_cast<int>(st.range(0));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(solve::state_matrices(equations(s, k), flight(s, k), s.point.response).data());
+}
+
+void bm_floquet(benchmark::State& st) {
+  const Setup& s = setup();
+  const int k = static_cast<int>(st.range(0));
+  const solve::ParallelEquations one(1);
+  solve::StabilityOptions o;
+  o.parallel = &one;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(solve::floquet_stability(equations(s, k), flight(s, k), s.point.response, o).modes.data());
+}
+
+void bm_point(benchmark::State& st) {
+  const Setup& s = setup();
+  model::AnalysisCase ac = s.ac;
+  if (st.range(0)) ac.forward.dynamic_inflow.model = model::DynamicInflowModel::PittPeters;
+  for (auto _ : st) {
+    const solve::ForwardFlightResults r = solve::solve_forward_flight(ac, ac.rotor, s.modes, s.basis);
+    if (!r.points.front().ok()) throw std::runtime_error("inflow bench: the point failed");
+    benchmark::DoNotOptimize(r.points.data());
+  }
+}
+
+}  // namespace
+
+BENCHMARK(bm_state_matrices)->Name("BM_InflowStateMatrices")->ArgName("states")->Arg(0)->Arg(3)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(bm_floquet)->Name("BM_InflowFloquet")->ArgName("states")->Arg(0)->Arg(3)->Unit(benchmark::kMillisecond)
+    ->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(bm_point)->Name("BM_InflowStabilityPoint")->ArgName("states")->Arg(0)->Arg(3)
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1);
+
+BENCHMARK_MAIN();
