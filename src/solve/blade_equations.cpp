@@ -516,9 +516,23 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
   }
   FlightState fa = fw;
   fa.inertia_loads = false;
-  const BladeLinearization La = linearize(y, yd, ydd, psi, fa);
+  HubLoads ha;
+  Eigen::MatrixXd dHa;  // 6 x 3n
+  if (!fd_) {
+    // The AD pass alone (no structural operator: the aerodynamic hub loads do not need it).
+    Eigen::VectorXd Qa;
+    Eigen::MatrixXd dQa;
+    double hub[6];
+    local_derivatives<3>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
+    ha.force = {hub[0], hub[1], hub[2]};
+    ha.moment = {hub[3], hub[4], hub[5]};
+  } else {
+    const BladeLinearization La = linearize(y, yd, ydd, psi, fa);
+    ha = La.hub;
+    dHa = La.hub_jacobian;
+  }
   const Eigen::Matrix<double, 3, 6> P = inflow_load_map(psi, f);
-  const Eigen::MatrixXd CY = P * La.hub_jacobian;  // 3 x 3n: d C / d(y, y', y'')
+  const Eigen::MatrixXd CY = P * dHa;  // 3 x 3n: d C / d(y, y', y'')
   const Eigen::Matrix3d Cw = P * Hw;
   const auto& q = f.inflow_states;
   const Eigen::PartialPivLU<Eigen::Matrix3d> ma(q.apparent_mass);
@@ -533,7 +547,7 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
   G.middleCols(n, n) += CY.middleCols(n, n);
   G.rightCols(3) += Cw - q.gain_inverse;
   s.A.bottomRows(3) = ma.solve(G);
-  const Eigen::Vector3d Ck = inflow_loads(La.hub, psi, f);
+  const Eigen::Vector3d Ck = inflow_loads(ha, psi, f);
   const Eigen::Vector3d c0 = Ck - q.reference - CY.leftCols(n) * y - CY.middleCols(n, n) * yd - Cydd * ydd -
                              Cw * w + Cydd * s.b.segment(n, n);
   s.b.tail(3) = ma.solve(c0);
