@@ -58,6 +58,7 @@ add_library(imra_core
   aero/inflow.cpp
   aero/airfoil_table.cpp
   structure/blade_structural_operator.cpp
+  structure/section_calibration.cpp
   report/output_set.cpp
   report/listing.cpp
   report/basis_convergence_report.cpp

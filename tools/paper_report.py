@@ -199,8 +199,9 @@ def main():
     md.append(figures.get("fig6_lag2.spec", ""))
     l0 = subcase(ex4, "L0") or {}
     md.append("The paper's only points of Figs. 5-6: at Lambda = 0 the blade is the baseline, so the solid "
-              "Lambda = 0 curves pass through Table 1's fully implicit first and second lag exponents (for "
-              "information: absolute values are not checked).\n")
+              "Lambda = 0 curves pass through Table 1's fully implicit first and second lag exponents. They are "
+              "drawn on both figures as black markers (REFPTS cards of the figure specifications) and tabulated "
+              "here (for information: absolute values are not checked).\n")
     md.append("| mode | mu | paper (Table 1, full) | IMRA L0 (box) | IMRA baseline (rectangle, Example I) |")
     md.append("|---|---|---|---|---|")
     for m in ("LAG1", "LAG2"):

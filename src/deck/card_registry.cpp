@@ -253,8 +253,10 @@ std::vector<CardSpec> declare() {
                "EI_flap and its moduli scaled. LAYUP COMP makes the box of laminae (COMPMAT card): top and bottom "
                "flanges and the outer halves of the side walls at 0 deg, the inner halves at PLY (positive: fibres "
                "toward the top flange); the calibration is done at PLY = 0 (Example III). WARPING BILINEAR adds "
-               "phi~ = beta y0 z0 with the thin-walled box beta (Example IV). SHEAR TABLE replaces the linear shear "
-               "law by the SHEARTB table (RECT only), scaled to the station's G (Example II).",
+               "phi~ = beta y0 z0 (Example IV) with beta = BETA when given, else the thin-walled box beta of "
+               "Eq. 63 (BOX only); the section is calibrated without warping, which then lowers its torsion "
+               "stiffness. SHEAR TABLE replaces the linear shear law by the SHEARTB table, scaled to the station's "
+               "G (Example II): any shape with isotropic material (not LAYUP COMP, whose laminae stay linear).",
                CardKind::Data, false, 0,
                {choice("SHAPE", {"RECT", "ELLIPSE", "BOX"}, "Section shape.").def("RECT"),
                 real("WIDTH", D::None, "Section width / chord.").def("0.5").gt(0).le(1),
@@ -265,8 +267,14 @@ std::vector<CardSpec> declare() {
                     .def("0.0")
                     .ge(-90)
                     .le(90),
-                choice("WARPING", {"NONE", "BILINEAR"}, "Cross-sectional warping (BOX only).").def("NONE"),
-                choice("SHEAR", {"LINEAR", "TABLE"}, "Shear stress-strain law (TABLE: SHEARTB cards).").def("LINEAR")}});
+                choice("WARPING", {"NONE", "BILINEAR"}, "Cross-sectional warping (BOX, or any shape with BETA).").def("NONE"),
+                choice("SHEAR", {"LINEAR", "TABLE"}, "Shear stress-strain law (TABLE: SHEARTB cards).").def("LINEAR"),
+                real("BETA", D::None,
+                     "Warping constant beta of phi~ = beta y0 z0 (WARPING BILINEAR); blank: Eq. 63 on the box. "
+                     "The energy-optimal value of a solid section, (Izz - Iyy) / (Izz + Iyy), and Eq. 63 both lie in "
+                     "[-1, 1].")
+                    .ge(-1)
+                    .le(1)}});
 
   r.push_back({"COMPMAT", "Lamina properties of the composite box.",
                "Orthotropic lamina moduli for classical lamination theory. Any consistent unit: the box is "

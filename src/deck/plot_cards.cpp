@@ -113,6 +113,28 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
                    "(doc/plotting.md) is allowed.",
                    false, 0, {text("TEXT", "Legend text.").req()}, C::PlotSpec));
 
+  {
+    std::vector<FieldSpec> f{
+        text("TABLE", "Reference table file (reference/<name>.csv format), relative to the specification file.").req(),
+        text("LABEL", "Legend text of the points (blank: 'reference: <table title>').")};
+    for (int i = 1; i <= 6; ++i) {
+      const std::string n = std::to_string(i);
+      f.push_back(i == 1 ? real("X" + n, "Abscissa of point " + n + " (the sweep parameter).").req()
+                         : real("X" + n, "Abscissa of point " + n + " (the sweep parameter)."));
+      f.push_back(i == 1 ? text("ID" + n, "Row id of point " + n + " in the table (its value is the ordinate).").req()
+                         : text("ID" + n, "Row id of point " + n + " in the table (its value is the ordinate)."));
+    }
+    r.push_back(card("REFPTS", "Published points drawn over a DAMPING figure.",
+                     "Up to six points (X, value of row ID of the reference table TABLE) drawn as unconnected black "
+                     "markers over the computed curves, with their own legend entry: e.g. a paper's tabulated "
+                     "exponents at the sweep values they were computed at. TABLE is a reference table in the format "
+                     "of reference/ ('# title:' / '# source:' lines, then id,value,note rows: doc/validation.md), "
+                     "relative to the specification file. One card per set of points (repeatable); the abscissa is "
+                     "the sweep parameter as the figure shows it (mu, or the ply angle in deg). Write the card in "
+                     "free-field form; LABEL cannot contain ','.",
+                     true, 0, std::move(f), C::PlotSpec));
+  }
+
   r.push_back(
       card("SHEAR", "Shear stress-strain laws of a STRESS figure.",
            "FILE is a SHEARTB table (decks/shear_law_table.dat, tools/make_shear_table.py), read by the "

@@ -1,5 +1,6 @@
 #include "deck/structure_builder.hpp"
 #include "deck/choice_tables.hpp"
+#include "deck/section_rules.hpp"
 #include "deck/shear_table.hpp"
 #include "deck/subcase_builder.hpp"
 
@@ -41,8 +42,11 @@ void build_structural_options(const Deck& deck, const Nondimensionalizer& nd, mo
       if (!ok) diag.error((*c)[field].where, c->describe(field) + " = " + c->text(field) + " " + rule, (*c)[field].width);
     };
     only(!s.composite || s.shape == model::SectionChoice::Shape::Box, "LAYUP", "needs SHAPE = BOX");
-    only(!s.warping || s.shape == model::SectionChoice::Shape::Box, "WARPING", "needs SHAPE = BOX");
-    only(!table || s.shape == model::SectionChoice::Shape::Rectangle, "SHEAR", "needs SHAPE = RECT");
+    if (c->has("BETA")) s.warping_beta = c->real("BETA");
+    if (const std::string rule = warping_rule(s); !rule.empty()) only(false, "WARPING", rule);
+    if (const std::string rule = shear_table_rule(s, table); !rule.empty()) only(false, "SHEAR", rule);
+    if (s.warping_beta && !s.warping && !subcase_uses_warping(deck))
+      diag.warning((*c)["BETA"].where, c->describe("BETA") + " is ignored unless WARPING = BILINEAR", (*c)["BETA"].width);
     only(s.shape != model::SectionChoice::Shape::Box || 2 * s.t2_ratio < s.width_ratio, "T2",
          "violates 2 T2 < WIDTH: the box's two side walls must fit in its width");
     only(!(ac.rotor.extensible && s.shape == model::SectionChoice::Shape::Box), "SHAPE",

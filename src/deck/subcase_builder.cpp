@@ -5,6 +5,7 @@
 #include <string>
 
 #include "deck/choice_tables.hpp"
+#include "deck/section_rules.hpp"
 #include "deck/shear_table.hpp"
 
 namespace imra::deck {
@@ -12,6 +13,12 @@ namespace imra::deck {
 bool subcase_uses_shear_table(const Deck& deck) {
   for (const Card* c : deck.all("SUBCASE"))
     if (c->has("SHEAR") && choose(*c, subcase_shear_table_choices())) return true;
+  return false;
+}
+
+bool subcase_uses_warping(const Deck& deck) {
+  for (const Card* c : deck.all("SUBCASE"))
+    if (c->has("WARPING") && choose(*c, subcase_warping_choices())) return true;
   return false;
 }
 
@@ -63,11 +70,11 @@ void build_subcases(const Deck& deck, model::AnalysisCase& ac, Diagnostics& diag
     }
     if (c->has("WARPING")) {
       s.warping = choose(*c, subcase_warping_choices());
-      if (s.warping && s.shape != model::SectionChoice::Shape::Box) fail("WARPING", "needs SECTION SHAPE = BOX");
+      if (const std::string rule = warping_rule(s); !rule.empty()) fail("WARPING", rule);
     }
     if (c->has("SHEAR")) {
       const bool use = choose(*c, subcase_shear_table_choices());
-      if (use && s.shape != model::SectionChoice::Shape::Rectangle) fail("SHEAR", "needs SECTION SHAPE = RECT");
+      if (const std::string rule = shear_table_rule(s, use); !rule.empty()) fail("SHEAR", rule);
       if (use && !table) {
         auto points = deck.all("SHEARTB");
         if (points.size() < 2) {

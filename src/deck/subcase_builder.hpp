@@ -13,5 +13,7 @@ void build_subcases(const Deck& deck, model::AnalysisCase& analysis, Diagnostics
 
 // Whether a SUBCASE card asks for the tabulated shear law (the SHEARTB cards are then used).
 bool subcase_uses_shear_table(const Deck& deck);
+// Whether a SUBCASE card turns warping on (SECTION BETA is then used).
+bool subcase_uses_warping(const Deck& deck);
 
 }  // namespace imra::deck

@@ -98,6 +98,21 @@ plot::Figure damping_sweep(const std::vector<ResultsCase>& cases, const FigureOp
       ax.series.push_back(std::move(seg));
     }
   }
+  // Published points: black open markers of their own shapes, after the configurations' (so
+  // the cycle of the curves keeps its colours), never joined.
+  for (size_t i = 0; i < o.reference_points.size(); ++i) {
+    const ReferencePoints& r = o.reference_points[i];
+    plot::Series pts;
+    pts.x = r.x;
+    pts.y = r.y;
+    pts.label = r.label;
+    pts.color = {0.0f, 0.0f, 0.0f};
+    pts.line = plot::LineStyle::None;
+    pts.marker = marker_cycle(sweeps.size() + i);
+    pts.marker_size = 11;
+    pts.line_width = 1.6;
+    ax.series.push_back(std::move(pts));
+  }
   if (drawn == 0)
     throw FigureError((several ? std::string("the sweeps have") : cases[0].what + ": the sweep has") +
                       " no converged point to draw");

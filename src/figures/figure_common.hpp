@@ -66,11 +66,18 @@ struct AxesOverride {
 void apply_axes_override(plot::Figure& fig, const AxesOverride& o);
 
 // Options common to the builders.
+// Published points drawn over a DAMPING figure (REFPTS cards): unconnected open markers.
+struct ReferencePoints {
+  std::string label;          // legend text (plot markup)
+  std::vector<double> x, y;
+};
+
 struct FigureOptions {
   int width = 0, height = 0;  // 0 = the kind's default
   bool all_modes = false;     // FAN, MODES: every mode instead of the modal basis
   std::string mode;           // DAMPING: the mode drawn (blank: LAG1); ROOTLOC: only this mode (blank: all)
   AxesOverride axes;          // applied by the builder (before anything that depends on the limits)
+  std::vector<ReferencePoints> reference_points;  // DAMPING: REFPTS cards
 };
 void apply_size(plot::Figure& fig, Kind kind, const FigureOptions& o);
 

@@ -24,6 +24,7 @@
 #include "imra_config.hpp"
 #include "report/results_json.hpp"
 #include "structure/stress_strain_law.hpp"
+#include "validation/reference_table.hpp"
 
 namespace imra::figures {
 
@@ -112,6 +113,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   const Need needs[] = {{"RESULTS", needs_results(kind), needs_results(kind)},
                         {"VALCASE", kind == Kind::Valid, kind == Kind::Valid},
                         {"REFLAB", false, kind == Kind::Valid},
+                        {"REFPTS", false, kind == Kind::Damping},
                         {"SHEAR", kind == Kind::Stress, kind == Kind::Stress},
                         {"BOXSEC", kind == Kind::Section, kind == Kind::Section}};
   for (const Need& n : needs) {
@@ -202,6 +204,48 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
     results_list.push_back(std::move(results));
     results_names.push_back(rname);
     results_labels.push_back(unquote(rc->text("LABEL")));
+  }
+
+  // Published points of a DAMPING figure: every REFPTS card's (X, table value of ID) pairs.
+  for (const Card* rc : d.all("REFPTS")) {
+    if (kind != Kind::Damping) break;
+    const std::string& name = rc->text("TABLE");
+    const fs::path p = resolve(*rc, name);
+    if (p.extension() != ".csv") {
+      field_error(diag, *rc, "TABLE", " = '" + name + "' must name a reference table (.csv)");
+      continue;
+    }
+    if (std::string why = unreadable(p); !why.empty()) {
+      field_error(diag, *rc, "TABLE",
+                  ": cannot read reference table '" + name + "' (" + shown(fs::absolute(p)) + "): " + why);
+      continue;
+    }
+    validation::ReferenceTable table;
+    try {
+      table = validation::read_reference_table(p.parent_path().string(), p.stem().string());
+    } catch (const std::exception& e) {
+      field_error(diag, *rc, "TABLE", ": " + std::string(e.what()));
+      continue;
+    }
+    ReferencePoints pts;
+    pts.label = rc->has("LABEL") ? unquote(rc->text("LABEL")) : "reference: " + escape_markup(table.title);
+    for (int i = 1; i <= 6; ++i) {
+      const std::string xf = "X" + std::to_string(i), idf = "ID" + std::to_string(i);
+      if (rc->has(xf) != rc->has(idf)) {
+        field_error(diag, *rc, rc->has(xf) ? idf.c_str() : xf.c_str(),
+                    " is missing: point " + std::to_string(i) + " needs both " + xf + " and " + idf);
+        continue;
+      }
+      if (!rc->has(xf)) continue;
+      const auto it = table.values.find(rc->text(idf));
+      if (it == table.values.end()) {
+        field_error(diag, *rc, idf.c_str(), " = '" + rc->text(idf) + "' is not a row of '" + shown(p) + "'");
+        continue;
+      }
+      pts.x.push_back(rc->real(xf));
+      pts.y.push_back(it->second.value);
+    }
+    o.reference_points.push_back(std::move(pts));
   }
 
   ValidationOverlayData vdata;

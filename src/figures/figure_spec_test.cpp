@@ -263,6 +263,59 @@ TEST(FigureSpec, DampingSpecWithModeAndNotDrawnPoints) {
   EXPECT_EQ(test::read_png(f.dir / "out/damp.png").get("not-drawn"), "plus, \\mu = 0.4 (trim failed)");
 }
 
+// REFPTS: published points (a reference table's rows at given abscissae) over a DAMPING figure,
+// unconnected, with their own legend entry; bad rows, half pairs and other kinds are reported.
+TEST(FigureSpec, DampingReferencePoints) {
+  SpecFolder f;
+  test::write_text(f.dir / "ref.csv",
+                   "# title: Published exponents\n# kind: published\n# source: a test\nid,value,note\n"
+                   "A,-0.0125,first\nB,-0.0100,second\n");
+  const std::string spec = f.spec("damp.spec",
+                                  "FIGURE, DAMPING, , , , , LAG1\n"
+                                  "RESULTS, " + test::testdata("sweep_ply_0.json") + ", zero\n"
+                                  "REFPTS, ref.csv, paper, 0.1, A, 0.3, B\n"
+                                  "REFPTS, ref.csv, , 0.2, B\n"
+                                  "ENDDATA\n");
+  deck::Diagnostics diag;
+  const auto job = read_plot_spec(spec, {}, diag);
+  ASSERT_TRUE(job) << diagnostics_text(diag);
+  const auto& series = job->figure.panels.at(0).series;
+  ASSERT_GE(series.size(), 3u);
+  const plot::Series& a = series[series.size() - 2];
+  const plot::Series& b = series.back();
+  EXPECT_EQ(a.label, "paper");
+  EXPECT_EQ(a.x, (std::vector<double>{0.1, 0.3}));
+  EXPECT_EQ(a.y, (std::vector<double>{-0.0125, -0.0100}));
+  EXPECT_EQ(a.line, plot::LineStyle::None);
+  EXPECT_NE(a.marker, plot::Marker::None);
+  EXPECT_NE(a.marker, b.marker);
+  EXPECT_EQ(b.label, "reference: Published exponents");
+  EXPECT_EQ(b.y, (std::vector<double>{-0.0100}));
+  std::ostringstream out, err;
+  ASSERT_EQ(plot_spec(spec, {f.dir / "out", ""}, out, err), FigureOutcome::Written) << err.str();
+
+  const std::string bad = f.spec("bad.spec",
+                                 "FIGURE, DAMPING, , , , , LAG1\n"
+                                 "RESULTS, " + test::testdata("sweep_ply_0.json") + "\n"
+                                 "REFPTS, ref.csv, , 0.1, C\n"
+                                 "REFPTS, ref.csv, , 0.1, A, 0.2\n"
+                                 "REFPTS, ref.txt, , 0.1, A\n"
+                                 "ENDDATA\n");
+  deck::Diagnostics d2;
+  EXPECT_FALSE(read_plot_spec(bad, {}, d2));
+  const std::string t = diagnostics_text(d2);
+  EXPECT_NE(t.find(bad + ":3:"), std::string::npos) << t;
+  EXPECT_NE(t.find("REFPTS field 5 (ID1) = 'C' is not a row of"), std::string::npos) << t;
+  EXPECT_NE(t.find("REFPTS field 7 (ID2) is missing: point 2 needs both X2 and ID2"), std::string::npos) << t;
+  EXPECT_NE(t.find("REFPTS field 2 (TABLE) = 'ref.txt' must name a reference table (.csv)"), std::string::npos) << t;
+
+  const std::string fan = f.spec("fan.spec", "FIGURE  FAN\nRESULTS, fixture.json\nREFPTS, ref.csv, , 0.1, A\nENDDATA\n");
+  deck::Diagnostics d3;
+  EXPECT_TRUE(read_plot_spec(fan, {}, d3)) << diagnostics_text(d3);
+  EXPECT_NE(diagnostics_text(d3).find("warning: REFPTS is not used by a FAN figure"), std::string::npos)
+      << diagnostics_text(d3);
+}
+
 TEST(FigureSpec, ForwardFlightCardErrors) {
   SpecFolder f;
   const std::string r0 = test::testdata("sweep_ply_0.json");

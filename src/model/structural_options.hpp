@@ -46,7 +46,8 @@ struct SectionChoice {
   bool composite = false;              // box of laminae (COMPMAT card) instead of isotropic
   double e1 = 0, e2 = 0, g12 = 0, nu12 = 0;  // lamina (any consistent unit: only ratios matter)
   double ply_angle = 0.0;              // rad, inner halves of the side walls
-  bool warping = false;                // phi~ = beta y0 z0 (box only)
+  bool warping = false;                // phi~ = beta y0 z0 (Eq. 62)
+  std::optional<double> warping_beta;  // beta given (SECTION BETA); none: Eq. 63 on the box
   std::optional<std::vector<std::pair<double, double>>> shear_table;  // (gamma, tau) pairs (SHEARTB)
 };
 

@@ -89,13 +89,8 @@ std::string listing_text(const CaseResults& r, const deck::Diagnostics& diag) {
                            "fully implicit (exact kinematics, section integrals, no ordering)"};
     o << "  structural operator: " << paths[static_cast<int>(so.path)] << "; Jacobian "
       << model::jacobian_abbreviation(so.jacobian) << "\n";
-    if (so.path == model::StructuralPath::FullyImplicit) {
-      const char* shapes[] = {"solid rectangle", "solid ellipse", "thin-walled box"};
-      o << "  section: " << shapes[static_cast<int>(so.section.shape)] << ", width " << so.section.width_ratio
-        << " chord" << (so.section.composite ? ", composite laminae, ply " + fmt::format("{:.1f}", so.section.ply_angle * 180 / std::numbers::pi) + " deg" : std::string())
-        << (so.section.warping ? ", bilinear warping" : "") << (so.section.shear_table ? ", tabulated shear law" : "")
-        << "; calibrated at each station to EIFLAP, EILAG, GJ\n";
-    }
+    if (so.path == model::StructuralPath::FullyImplicit)
+      calibrated_section_listing(o, calibrated_section_json(r.analysis.rotor, so, 0.0), so, "  ");
   }
 
   if (r.tuning) {

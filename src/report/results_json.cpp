@@ -113,6 +113,8 @@ json results_json(const CaseResults& r) {
   }
   j["structural_operator"] = {{"path", model::path_name(r.analysis.structure.path)},
                               {"jacobian", model::jacobian_abbreviation(r.analysis.structure.jacobian)}};
+  if (r.analysis.structure.path == model::StructuralPath::FullyImplicit)
+    j["structural_operator"]["section"] = calibrated_section_json(r.analysis.rotor, r.analysis.structure, 0.0);
   if (!r.statics.empty()) {
     json st = json::array();
     auto one = [&](const solve::StaticResult& s) {

@@ -1,18 +1,32 @@
 #include "report/subcase_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <fmt/format.h>
 
 #include "report/forward_flight_report.hpp"
-#include "structure/box_spec.hpp"
-#include "structure/section_model.hpp"
-#include "structure/warping.hpp"
+#include "structure/section_calibration.hpp"
 
 namespace imra::report {
 
 namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// Chordwise and normal extent of a section's patches.
+std::pair<double, double> extent(const structure::CrossSection& g) {
+  double y0 = 1e300, y1 = -1e300, z0 = 1e300, z1 = -1e300;
+  auto add = [&](double y, double z) { y0 = std::min(y0, y), y1 = std::max(y1, y), z0 = std::min(z0, z), z1 = std::max(z1, z); };
+  for (const auto& patch : g.patches()) {
+    if (const auto* r = std::get_if<structure::RectanglePatch>(&patch.shape)) {
+      add(r->y_min, r->z_min), add(r->y_max, r->z_max);
+    } else {
+      for (const auto& v : std::get<structure::PolygonPatch>(patch.shape).vertices) add(v.y, v.z);
+    }
+  }
+  return {y1 - y0, z1 - z0};
+}
 
 void heading(std::ostringstream& o, const std::string& h) { o << "\n" << h << "\n" << std::string(h.size(), '=') << "\n"; }
 
@@ -35,43 +49,40 @@ nlohmann::json calibrated_section_json(const model::RotorModel& rotor, const mod
   const model::SectionProperties p = rotor.blade.at(x);
   const structure::StationStiffness k{p.ei_flap, p.ei_lag, p.gj};
   const model::SectionChoice& c = so.section;
-  const double width = c.width_ratio * p.chord;
   nlohmann::json j = {{"station_x", x}, {"chord", p.chord}};
-  structure::SectionModel s;
-  // The same calibration the structural operator does (structure/blade_structural_operator.cpp).
-  switch (c.shape) {
-    case model::SectionChoice::Shape::Rectangle:
-      s = structure::equivalent_rectangle(k, width, c.shear_table);
-      j["kind"] = "solid rectangle";
-      j["width_over_chord"] = c.width_ratio;
-      j["height_over_chord"] = c.width_ratio * std::sqrt(k.ei_flap / k.ei_lag);
-      break;
-    case model::SectionChoice::Shape::Ellipse:
-      s = structure::equivalent_ellipse(k, width);
-      j["kind"] = "solid ellipse";
-      j["width_over_chord"] = c.width_ratio;
-      j["height_over_chord"] = c.width_ratio * std::sqrt(k.ei_flap / k.ei_lag);
-      break;
-    case model::SectionChoice::Shape::Box: {
-      const structure::CalibratedBox cb = structure::composite_box(k, structure::box_spec(c, p.chord));
-      s = cb.section;
-      j["kind"] = c.composite ? "composite thin-walled box" : "isotropic thin-walled box";
-      j["width_over_chord"] = cb.dimensions.c / p.chord;
-      j["height_over_chord"] = cb.dimensions.h / p.chord;
-      j["t1_over_chord"] = cb.dimensions.t1 / p.chord;
-      j["t2_over_chord"] = cb.dimensions.t2 / p.chord;
-      j["moduli_scale_axial"] = cb.scale_axial;
-      j["moduli_scale_shear"] = cb.scale_shear;
-      j["ply_angle_deg"] = c.ply_angle * kDeg;
-      // Eq. 63 (re-derived, structure/warping.hpp) on the box's wall mid-lines, whether or not warping is on.
-      j["eq63_beta"] = structure::thin_walled_box_warping_beta(cb.dimensions);
-      break;
-    }
+  // The calibration the structural operator does (structure/section_calibration.hpp). A run
+  // reaches the listing only once its operator was built, so this cannot fail there; a results
+  // object put together otherwise (a blade without stiffness) is reported, not thrown.
+  structure::CalibratedSection cs;
+  try {
+    cs = structure::calibrated_section(p, c, rotor.extensible);
+  } catch (const std::invalid_argument& e) {
+    j["error"] = e.what();
+    return j;
+  }
+  const structure::SectionModel& s = cs.section;
+  const structure::SectionStiffness st = s.stiffness();
+  if (cs.box) {
+    j["kind"] = c.composite ? "composite thin-walled box" : "isotropic thin-walled box";
+    j["width_over_chord"] = cs.box->c / p.chord;
+    j["height_over_chord"] = cs.box->h / p.chord;
+    j["t1_over_chord"] = cs.box->t1 / p.chord;
+    j["t2_over_chord"] = cs.box->t2 / p.chord;
+    j["moduli_scale_axial"] = cs.scale_axial;
+    j["moduli_scale_shear"] = cs.scale_shear;
+    j["ply_angle_deg"] = c.ply_angle * kDeg;
+    // Eq. 63 (re-derived, structure/warping.hpp) on the box's wall mid-lines, whether or not warping is on.
+    j["eq63_beta"] = *cs.box_formula_beta;
+  } else {
+    j["kind"] = c.shape == model::SectionChoice::Shape::Rectangle ? "solid rectangle" : "solid ellipse";
+    const auto [w, h] = extent(s.geometry());
+    j["width_over_chord"] = w / p.chord;
+    j["height_over_chord"] = h / p.chord;
   }
   j["warping"] = c.warping;
   j["warping_beta"] = s.warping_beta();
   j["shear_law"] = c.shear_table ? "tabulated" : "linear";
-  const structure::SectionStiffness st = s.stiffness();
+  j["gj_with_warping"] = structure::torsion_stiffness(s);
   j["stiffness"] = {{"ei_flap", st.ei_flap},         {"ei_lag", st.ei_lag},
                     {"gj", st.gj},                   {"ea", st.ea},
                     {"ei_lag_torsion", st.ei_lag_torsion}, {"ei_flap_torsion", st.ei_flap_torsion}};
@@ -79,37 +90,51 @@ nlohmann::json calibrated_section_json(const model::RotorModel& rotor, const mod
   return j;
 }
 
+void calibrated_section_listing(std::ostringstream& o, const nlohmann::json& sec, const model::StructuralOptions& so,
+                                const std::string& in) {
+  if (sec.empty()) {
+    o << in << "no section integrated on the " << model::path_name(so.path) << " path\n";
+    return;
+  }
+  if (sec.contains("error")) {
+    o << in << "no calibrated section at the root station: " << sec["error"].get<std::string>() << "\n";
+    return;
+  }
+  o << in << "calibrated section at the root station (x/R = 0), as integrated by the fully implicit path:\n";
+  o << in << "  " << sec["kind"].get<std::string>() << ", width " << fmt::format("{:.5f}", sec["width_over_chord"].get<double>())
+    << " chord, height " << fmt::format("{:.5f}", sec["height_over_chord"].get<double>()) << " chord";
+  if (sec.contains("t1_over_chord"))
+    o << ", walls t1 " << fmt::format("{:.4f}", sec["t1_over_chord"].get<double>()) << " t2 "
+      << fmt::format("{:.4f}", sec["t2_over_chord"].get<double>()) << " chord\n" << in << "  moduli scaled: axial x "
+      << fmt::format("{:.6g}", sec["moduli_scale_axial"].get<double>()) << ", shear x "
+      << fmt::format("{:.6g}", sec["moduli_scale_shear"].get<double>()) << "; Eq. 63 beta = "
+      << fmt::format("{:.6f}", sec["eq63_beta"].get<double>());
+  o << "\n" << in << "  warping " << (so.section.warping ? "on" : "off") << ", beta used = "
+    << fmt::format("{:.6f}", sec["warping_beta"].get<double>())
+    << (so.section.warping ? (so.section.warping_beta ? " (SECTION BETA)" : " (Eq. 63)") : "") << "; shear law "
+    << sec["shear_law"].get<std::string>() << "\n";
+  const auto& st = sec["stiffness"];
+  const auto& k = sec["station_stiffness"];
+  o << in << "  linear-theory stiffness of the section (warping term not included), nondimensional:\n"
+    << in << "                                             section          station          section/station\n";
+  for (const char* q : {"ei_flap", "ei_lag", "gj"})
+    o << in << fmt::format("  {:<42} {:14.6e}   {:14.6e}   {:.8f}\n", q, st[q].get<double>(), k[q].get<double>(),
+                           st[q].get<double>() / k[q].get<double>());
+  if (so.section.warping)
+    o << in << fmt::format("  {:<42} {:14.6e}   {:14.6e}   {:.8f}\n", "gj with warping (d torque / d twist rate)",
+                           sec["gj_with_warping"].get<double>(), k["gj"].get<double>(),
+                           sec["gj_with_warping"].get<double>() / k["gj"].get<double>());
+  o << in << fmt::format("  {:<42} {:14.6e}\n", "ea", st["ea"].get<double>()) << in
+    << fmt::format("  {:<42} {:14.6e}\n", "ei_lag_torsion (coupling)", st["ei_lag_torsion"].get<double>()) << in
+    << fmt::format("  {:<42} {:14.6e}\n", "ei_flap_torsion (coupling)", st["ei_flap_torsion"].get<double>());
+}
+
 int subcase_listing(std::ostringstream& o, const CaseResults& r, int n) {
   const double root_x = 0.0;
   for (const auto& sr : r.subcases) {
     const model::Subcase& s = sr.subcase;
     heading(o, std::to_string(n++) + ". SUBCASE " + std::to_string(s.id) + ": " + s.label + " (" + configuration(s) + ")");
-    const nlohmann::json sec = calibrated_section_json(r.analysis.rotor, s.structure, root_x);
-    if (sec.empty()) {
-      o << "  no section integrated on the " << model::path_name(s.structure.path) << " path\n";
-    } else {
-      o << "  calibrated section at the root station (x/R = 0), as integrated by the fully implicit path:\n";
-      o << "    " << sec["kind"].get<std::string>() << ", width " << fmt::format("{:.5f}", sec["width_over_chord"].get<double>())
-        << " chord, height " << fmt::format("{:.5f}", sec["height_over_chord"].get<double>()) << " chord";
-      if (sec.contains("t1_over_chord"))
-        o << ", walls t1 " << fmt::format("{:.4f}", sec["t1_over_chord"].get<double>()) << " t2 "
-          << fmt::format("{:.4f}", sec["t2_over_chord"].get<double>()) << " chord\n    moduli scaled: axial x "
-          << fmt::format("{:.6g}", sec["moduli_scale_axial"].get<double>()) << ", shear x "
-          << fmt::format("{:.6g}", sec["moduli_scale_shear"].get<double>()) << "; Eq. 63 beta = "
-          << fmt::format("{:.6f}", sec["eq63_beta"].get<double>());
-      o << "\n    warping " << (s.structure.section.warping ? "on" : "off") << ", beta used = "
-        << fmt::format("{:.6f}", sec["warping_beta"].get<double>()) << "; shear law " << sec["shear_law"].get<std::string>() << "\n";
-      const auto& st = sec["stiffness"];
-      const auto& k = sec["station_stiffness"];
-      o << "    linear-theory stiffness of the section (warping term not included), nondimensional:\n"
-         "                                         section          station          section/station\n";
-      for (const char* q : {"ei_flap", "ei_lag", "gj"})
-        o << fmt::format("    {:<36} {:14.6e}   {:14.6e}   {:.8f}\n", q, st[q].get<double>(), k[q].get<double>(),
-                         st[q].get<double>() / k[q].get<double>());
-      o << fmt::format("    {:<36} {:14.6e}\n    {:<36} {:14.6e}\n    {:<36} {:14.6e}\n", "ea", st["ea"].get<double>(),
-                       "ei_lag_torsion (coupling)", st["ei_lag_torsion"].get<double>(), "ei_flap_torsion (coupling)",
-                       st["ei_flap_torsion"].get<double>());
-    }
+    calibrated_section_listing(o, calibrated_section_json(r.analysis.rotor, s.structure, root_x), s.structure, "    ");
     if (r.analysis.report_timing) {
       o << "  CPU time (std::clock, the process; wall in brackets), seconds:\n";
       o << "    point            QL its   per iteration        response          stability          point\n";

@@ -23,5 +23,9 @@ void subcase_json(nlohmann::json& j, const CaseResults& r);
 // against the station's); empty for the paths that integrate no section.
 nlohmann::json calibrated_section_json(const model::RotorModel& rotor, const model::StructuralOptions& structure,
                                        double x);
+// That object as listing lines, each starting with `indent` (the main listing's section 4, and
+// every subcase).
+void calibrated_section_listing(std::ostringstream& o, const nlohmann::json& section,
+                                const model::StructuralOptions& structure, const std::string& indent);
 
 }  // namespace imra::report

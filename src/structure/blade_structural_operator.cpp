@@ -7,7 +7,7 @@
 #include "fem/centrifugal_tension.hpp"
 #include "fem/element_quadrature.hpp"
 #include "fem/shape_functions.hpp"
-#include "structure/box_spec.hpp"
+#include "structure/section_calibration.hpp"
 
 namespace imra::structure {
 
@@ -18,25 +18,7 @@ const SectionModel* BladeStructuralOperator::section_for(const model::SectionPro
                                                          const model::SectionChoice& c, bool extensible) {
   const auto key = std::make_tuple(p.ei_flap, p.ei_lag, p.gj, p.chord, extensible ? p.ea : 0.0);
   if (auto it = section_cache_.find(key); it != section_cache_.end()) return it->second;
-  const StationStiffness k{p.ei_flap, p.ei_lag, p.gj};
-  const double width = c.width_ratio * p.chord;
-  std::unique_ptr<SectionModel> s;
-  switch (c.shape) {
-    case model::SectionChoice::Shape::Rectangle:
-      s = std::make_unique<SectionModel>(extensible ? axial_rectangle(k, p.ea, c.shear_table)
-                                                    : equivalent_rectangle(k, width, c.shear_table));
-      break;
-    case model::SectionChoice::Shape::Ellipse:
-      s = std::make_unique<SectionModel>(extensible ? axial_ellipse(k, p.ea) : equivalent_ellipse(k, width));
-      break;
-    case model::SectionChoice::Shape::Box: {
-      if (extensible)
-        throw std::invalid_argument(
-            "a BOX section cannot also be calibrated to EA: with TENSION AXIAL use RECT or ELLIPSE");
-      s = std::make_unique<SectionModel>(composite_box(k, box_spec(c, p.chord)).section);
-      break;
-    }
-  }
+  auto s = std::make_unique<SectionModel>(calibrated_section(p, c, extensible).section);
   sections_.push_back(std::move(s));
   section_cache_[key] = sections_.back().get();
   return sections_.back().get();

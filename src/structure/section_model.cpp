@@ -40,16 +40,51 @@ SectionModel::SectionModel(CrossSection geometry, std::map<int, StressStrainLaw>
     }
     for (const auto& p : geometry_.patches()) {
       if (p.material != m) continue;
-      const auto* r = std::get_if<RectanglePatch>(&p.shape);
-      if (!r)
-        throw std::invalid_argument("SectionModel: a nonlinear law needs rectangular patches (material " +
-                                    std::to_string(m) + " has a polygon)");
-      const double hy = 0.5 * (r->y_max - r->y_min), hz = 0.5 * (r->z_max - r->z_min);
-      const double cy = 0.5 * (r->y_max + r->y_min), cz = 0.5 * (r->z_max + r->z_min);
-      for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 5; ++j)
-          quadrature_.push_back({cy + hy * kGx[i], cz + hz * kGx[j], hy * hz * kGw[i] * kGw[j], m});
+      if (const auto* r = std::get_if<RectanglePatch>(&p.shape)) {
+        const double hy = 0.5 * (r->y_max - r->y_min), hz = 0.5 * (r->z_max - r->z_min);
+        const double cy = 0.5 * (r->y_max + r->y_min), cz = 0.5 * (r->z_max + r->z_min);
+        for (int i = 0; i < 5; ++i)
+          for (int j = 0; j < 5; ++j)
+            quadrature_.push_back({cy + hy * kGx[i], cz + hz * kGx[j], hy * hz * kGw[i] * kGw[j], m});
+      } else {
+        add_polygon_points(std::get<PolygonPatch>(p.shape), m);
+      }
     }
+  }
+}
+
+// A polygon as the triangles (c, v_i, v_i+1) from its vertex centroid c, each mapped from the unit
+// square by P = c + r ((1 - s)(v_i - c) + s (v_i+1 - c)), dA = r det(v_i - c, v_i+1 - c) dr ds,
+// with 3 x 3 Gauss points: a polynomial of degree d in (y0, z0) is of degree d + 1 in r and d in s,
+// so the rule is exact to d = 4 (doc/theory/structure-shear-law.md, "Section shapes"). The signed
+// determinant makes the sum exact for any simple polygon; the weights are positive when the polygon
+// is star-shaped about c (ellipses, airfoils), which is required so that the law is evaluated inside.
+void SectionModel::add_polygon_points(const PolygonPatch& poly, int material) {
+  constexpr double g[3] = {0.1127016653792583, 0.5, 0.8872983346207417};  // Gauss on [0, 1]
+  constexpr double w[3] = {0.2777777777777778, 0.4444444444444444, 0.2777777777777778};
+  const auto& v = poly.vertices;
+  const std::size_t n = v.size();
+  double cy = 0.0, cz = 0.0;
+  for (const Point2& q : v) cy += q.y / static_cast<double>(n), cz += q.z / static_cast<double>(n);
+  double area = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Point2& a = v[k];
+    const Point2& b = v[(k + 1) % n];
+    area += (a.y - cy) * (b.z - cz) - (a.z - cz) * (b.y - cy);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ay = v[k].y - cy, az = v[k].z - cz;
+    const double by = v[(k + 1) % n].y - cy, bz = v[(k + 1) % n].z - cz;
+    const double det = (ay * bz - az * by) * (area > 0 ? 1.0 : -1.0);  // orientation-free
+    if (!(det > 0.0))
+      throw std::invalid_argument("SectionModel: a nonlinear law on a polygon needs it star-shaped about its vertex "
+                                  "centroid (material " + std::to_string(material) + ")");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        const double r = g[i], t = g[j];
+        quadrature_.push_back({cy + r * ((1 - t) * ay + t * by), cz + r * ((1 - t) * az + t * bz),
+                               w[i] * w[j] * r * det, material});
+      }
   }
 }
 
@@ -75,54 +110,56 @@ SectionStiffness SectionModel::stiffness() const {
 }
 
 namespace {
-StressStrainLaw isotropic_or_table(double E, double G, const std::optional<std::vector<std::pair<double, double>>>& table) {
+StressStrainLaw isotropic_or_table(double E, double G, const std::optional<ShearTable>& table) {
   if (!table) return IsotropicLinearLaw{E, G};
   TabulatedShearLaw unit(*table);
   const double scale = G / unit.slope(0.0);
   return TabulatedShearMaterialLaw{E, TabulatedShearLaw(*table, scale)};
 }
+
+// A solid section of one isotropic material (E, G) with the options' shear law and warping.
+SectionModel solid(CrossSection geometry, double E, double G, const SectionLawOptions& law) {
+  return SectionModel(std::move(geometry), {{0, isotropic_or_table(E, G, law.shear_table)}}, law.warping_beta);
+}
 }  // namespace
 
-SectionModel equivalent_rectangle(const StationStiffness& k, double b,
-                                  const std::optional<std::vector<std::pair<double, double>>>& shear_table) {
+SectionModel equivalent_rectangle(const StationStiffness& k, double b, const SectionLawOptions& law) {
   if (!(k.ei_flap > 0 && k.ei_lag > 0 && k.gj > 0 && b > 0)) throw std::invalid_argument("equivalent_rectangle: stiffnesses and width must be > 0");
   const double h = b * std::sqrt(k.ei_flap / k.ei_lag);
   const double E = 12.0 * k.ei_flap / (b * h * h * h);
   const double G = k.gj / (b * h * (b * b + h * h) / 12.0);
-  return SectionModel(solid_rectangle(b, h, 0), {{0, isotropic_or_table(E, G, shear_table)}});
+  return solid(solid_rectangle(b, h, 0), E, G, law);
 }
 
-SectionModel equivalent_ellipse(const StationStiffness& k, double width) {
+SectionModel equivalent_ellipse(const StationStiffness& k, double width, const SectionLawOptions& law) {
   const double a = 0.5 * width, bz = a * std::sqrt(k.ei_flap / k.ei_lag);
   CrossSection g = ellipse(a, bz, 64, 0);
   const double Iyy = moment(g, 2, 0), Izz = moment(g, 0, 2);
-  const double E = k.ei_flap / Izz;
-  const double G = k.gj / (Iyy + Izz);
-  (void)Iyy;
-  return SectionModel(g, {{0, IsotropicLinearLaw{E, G}}});
+  return solid(g, k.ei_flap / Izz, k.gj / (Iyy + Izz), law);
 }
 
-SectionModel axial_rectangle(const StationStiffness& k, double ea,
-                             const std::optional<std::vector<std::pair<double, double>>>& shear_table) {
+SectionModel axial_rectangle(const StationStiffness& k, double ea, const SectionLawOptions& law) {
   if (!(ea > 0)) throw std::invalid_argument("axial_rectangle: EA must be > 0");
   const double b = std::sqrt(12.0 * k.ei_lag / ea), h = std::sqrt(12.0 * k.ei_flap / ea);
   const double E = ea / (b * h);
   const double G = k.gj / (b * h * (b * b + h * h) / 12.0);
-  return SectionModel(solid_rectangle(b, h, 0), {{0, isotropic_or_table(E, G, shear_table)}});
+  return solid(solid_rectangle(b, h, 0), E, G, law);
 }
 
-SectionModel axial_ellipse(const StationStiffness& k, double ea) {
+SectionModel axial_ellipse(const StationStiffness& k, double ea, const SectionLawOptions& law) {
   if (!(ea > 0)) throw std::invalid_argument("axial_ellipse: EA must be > 0");
   CrossSection g = ellipse(2.0 * std::sqrt(k.ei_lag / ea), 2.0 * std::sqrt(k.ei_flap / ea), 64, 0);
   // the 64-gon's own moments fix E (from EI_flap) and G; its EA then differs from
   // the ellipse's by the polygon's area defect only (< 0.2 %)
   const double Iyy = moment(g, 2, 0), Izz = moment(g, 0, 2);
-  return SectionModel(g, {{0, IsotropicLinearLaw{k.ei_flap / Izz, k.gj / (Iyy + Izz)}}});
+  return solid(g, k.ei_flap / Izz, k.gj / (Iyy + Izz), law);
 }
 
 namespace {
 std::map<int, StressStrainLaw> box_laws(const BoxSpec& s, double sE, double sG, double E_iso, double G_iso) {
-  if (s.isotropic) return {{0, IsotropicLinearLaw{E_iso * sE, G_iso * sG}}};
+  if (s.isotropic) return {{0, isotropic_or_table(E_iso * sE, G_iso * sG, s.shear_table)}};
+  if (s.shear_table)
+    throw std::invalid_argument("composite_box: the tabulated shear law needs an isotropic box (the laminae's law is linear)");
   auto scale = [&](FlangeStiffness<double> A) {
     A.A11 *= sE;
     A.A66 *= sG;
@@ -148,6 +185,7 @@ CalibratedBox composite_box(const StationStiffness& k, const BoxSpec& spec) {
   // The Lambda = 0 section fixes the calibration; its shape fixes EI_lag / EI_flap.
   BoxSpec zero = spec;
   zero.ply_angle = 0.0;
+  zero.shear_table.reset();  // calibrated with the linear law
   auto ratio_at = [&](double h) {
     BoxDimensions d{spec.width, h, spec.t1, spec.t2};
     SectionStiffness s = SectionModel(box_geometry(d, spec.isotropic), box_laws(zero, 1, 1, 1, 1)).stiffness();
@@ -168,7 +206,7 @@ CalibratedBox composite_box(const StationStiffness& k, const BoxSpec& spec) {
   const SectionStiffness s1 = SectionModel(geo, box_laws(zero, 1, 1, 1, 1)).stiffness();
   out.scale_axial = k.ei_flap / s1.ei_flap;
   out.scale_shear = k.gj / s1.gj;
-  const double beta = spec.warping ? thin_walled_box_warping_beta(out.dimensions) : 0.0;
+  const double beta = spec.warping ? spec.beta.value_or(thin_walled_box_warping_beta(out.dimensions)) : 0.0;
   out.section = SectionModel(geo, box_laws(spec, out.scale_axial, out.scale_shear, 1, 1), beta);
   return out;
 }

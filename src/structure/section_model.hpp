@@ -6,7 +6,8 @@
 // with the material's section moments int y0^p z0^q dA up to degree 8, so the
 // resultants are exact sums of polynomial coefficients times moments (Eqs. 26,
 // 61); other laws (tabulated shear) are integrated with Gauss points on
-// rectangular patches.
+// rectangular patches and on triangles of polygon patches (collapsed Gauss
+// rule, exact for the degree-4 integrands of the linear law without warping).
 #include <array>
 #include <map>
 #include <optional>
@@ -53,6 +54,7 @@ class SectionModel {
   SectionStiffness stiffness() const;
 
  private:
+  void add_polygon_points(const PolygonPatch& poly, int material);
   CrossSection geometry_;
   std::map<int, StressStrainLaw> laws_;
   double beta_ = 0.0;
@@ -71,20 +73,26 @@ std::optional<std::array<double, 9>> linear_law_matrix(const StressStrainLaw& la
 // - a solid ellipse (polygon with 64 vertices), chordwise semi-axis width / 2;
 // - a thin-walled box of width `width` and wall thicknesses t1 (top/bottom) and
 //   t2 (sides), its height chosen so EI_lag / EI_flap matches, its moduli scaled.
-// `shear_table`, when given, replaces the linear shear law by the tabulated one,
-// scaled so its initial slope is the calibrated G.
+// The calibration is done with the linear law and without warping; then
+// `law.shear_table`, when given, replaces the linear shear law by the tabulated one,
+// scaled so its initial slope is the calibrated G (Example II), and
+// `law.warping_beta` adds phi~ = beta y0 z0 (Eq. 62, Example IV), which lowers the
+// section's torsion stiffness below the station's GJ as warping does.
+using ShearTable = std::vector<std::pair<double, double>>;  // (gamma, tau) pairs, gamma > 0
+struct SectionLawOptions {
+  std::optional<ShearTable> shear_table;
+  double warping_beta = 0.0;
+};
 struct StationStiffness {
   double ei_flap = 0.0, ei_lag = 0.0, gj = 0.0;
 };
-SectionModel equivalent_rectangle(const StationStiffness& k, double width,
-                                  const std::optional<std::vector<std::pair<double, double>>>& shear_table = {});
-SectionModel equivalent_ellipse(const StationStiffness& k, double width);
+SectionModel equivalent_rectangle(const StationStiffness& k, double width, const SectionLawOptions& law = {});
+SectionModel equivalent_ellipse(const StationStiffness& k, double width, const SectionLawOptions& law = {});
 // Extensible blades: the section must also give EA, which fixes its size: a
 // rectangle with b^2 = 12 EI_lag / EA, h^2 = 12 EI_flap / EA and E = EA / (b h);
 // an ellipse with semi-axes 2 sqrt(EI_lag / EA), 2 sqrt(EI_flap / EA).
-SectionModel axial_rectangle(const StationStiffness& k, double ea,
-                             const std::optional<std::vector<std::pair<double, double>>>& shear_table = {});
-SectionModel axial_ellipse(const StationStiffness& k, double ea);
+SectionModel axial_rectangle(const StationStiffness& k, double ea, const SectionLawOptions& law = {});
+SectionModel axial_ellipse(const StationStiffness& k, double ea, const SectionLawOptions& law = {});
 
 // Composite box (Example III, Fig. 4): top and bottom flanges and the outer
 // halves of the side walls at 0 deg, the inner halves at `ply_angle`; lamina
@@ -98,7 +106,9 @@ struct BoxSpec {
   LaminaProperties lamina{};
   double ply_angle = 0.0;  // rad, inner halves of the side walls
   bool isotropic = false;
-  bool warping = false;    // phi~ = beta y0 z0 with the thin-walled box beta
+  bool warping = false;    // phi~ = beta y0 z0: with `beta` when given, else Eq. 63 on the box
+  std::optional<double> beta;
+  std::optional<ShearTable> shear_table;  // isotropic box only: the composite laminae's law is linear
 };
 struct CalibratedBox {
   SectionModel section;
