@@ -383,11 +383,14 @@ TEST(FigureSpec, ExampleSpecsRender) {
 }
 
 TEST(FigureSpec, CommittedSpecsAreValid) {
-  // Every plots/*.spec reads without errors (results files are looked up in an empty folder,
-  // so only their absence may be reported).
+  // Every plots/*.spec and validation/paper/*.spec reads without errors (results files are
+  // looked up in an empty folder, so only their absence may be reported).
   test::TempDir empty;
   int n = 0;
-  for (const auto& e : fs::directory_iterator(std::string(IMRA_SOURCE_DIR) + "/plots")) {
+  std::vector<fs::directory_entry> specs;
+  for (const char* dir : {"/plots", "/validation/paper"})
+    for (const auto& e : fs::directory_iterator(std::string(IMRA_SOURCE_DIR) + dir)) specs.push_back(e);
+  for (const auto& e : specs) {
     if (e.path().extension() != ".spec") continue;
     ++n;
     deck::Diagnostics diag;
@@ -398,7 +401,7 @@ TEST(FigureSpec, CommittedSpecsAreValid) {
           << e.path() << ": " << deck::format_diagnostic(d);
     }
   }
-  EXPECT_GE(n, 6);
+  EXPECT_GE(n, 10);
 }
 
 }  // namespace
