@@ -13,6 +13,8 @@
 //                              instances, Adams + Newton, 2 threads, rtol 1e-11): the session-4 integrator
 //   BM_TransitionMatrix/<n>    the same in two column blocks (matrix ODEs, Adams + functional
 //                              iteration): today's integrator; counter dphi = max |Phi - Phi_columns|
+//   BM_TransitionMatrixMagnus/<n>  the same by the fourth-order Magnus integrator (solve/magnus_transition,
+//                              step doubling to rtol 1e-11): counter magnus_steps (all tries)
 // With IMRA_BENCH_REFERENCE set, counter err = max |Phi - Phi_ref|, Phi_ref column by column at rtol 1e-13,
 // phi_max = max |Phi_ref|, deta = max |Lambda - Lambda_ref| / (2 pi |Lambda_ref|) (the exponent error, per rev).
 #include <benchmark/benchmark.h>
@@ -31,6 +33,7 @@
 #include "solve/blade_equations.hpp"
 #include "solve/floquet.hpp"
 #include "solve/fourier.hpp"
+#include "solve/magnus_transition.hpp"
 #include "solve/transition_matrix.hpp"
 
 namespace imra {
@@ -118,19 +121,33 @@ Eigen::MatrixXd monodromy(const Setup& s, const solve::PeriodicInterpolant& inte
 
 solve::TransitionLayout column_by_column(const Setup& s) { return {.column_blocks = 2 * s.eq->size(), .newton = true}; }
 
-void bm_transition(benchmark::State& state, bool columns) {
+enum class Integrator { Columns, Blocks, Magnus };
+
+void bm_transition(benchmark::State& state, Integrator method) {
   Setup& s = setup(static_cast<int>(state.range(0)));
   if (s.A.empty()) s.A = state_matrices(s);
   const solve::PeriodicInterpolant interp(s.A);
+  const bool columns = method == Integrator::Columns;
   const solve::TransitionLayout layout = columns ? column_by_column(s) : solve::TransitionLayout{};
+  const double rtol = std::getenv("RTOL") ? std::atof(std::getenv("RTOL")) : 1e-11;
   long steps = 0;
   Eigen::MatrixXd phi;
   for (auto _ : state) {
-    phi = monodromy(s, interp, layout, &steps, std::getenv("RTOL") ? std::atof(std::getenv("RTOL")) : 1e-11);
+    if (method == Integrator::Magnus) {
+      solve::OdeOptions o;
+      o.relative_tolerance = rtol;
+      o.absolute_tolerance = rtol * 1e-2;
+      const solve::TransitionHistory h = solve::magnus_transition_history(
+          [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o);
+      phi = h.phi.front();
+      steps = h.steps;
+    } else {
+      phi = monodromy(s, interp, layout, &steps, rtol);
+    }
     benchmark::DoNotOptimize(phi.data());
   }
   state.counters["modes"] = s.eq->size();
-  state.counters["cvode_steps"] = static_cast<double>(steps);
+  state.counters[method == Integrator::Magnus ? "magnus_steps" : "cvode_steps"] = static_cast<double>(steps);
   if (!columns) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
   if (std::getenv("IMRA_BENCH_REFERENCE")) {
     const Eigen::MatrixXd ref = monodromy(s, interp, column_by_column(s), nullptr, 1e-13);
@@ -144,8 +161,9 @@ void bm_transition(benchmark::State& state, bool columns) {
     state.counters["deta"] = d;
   }
 }
-void bm_transition_columns(benchmark::State& state) { bm_transition(state, true); }
-void bm_transition_blocks(benchmark::State& state) { bm_transition(state, false); }
+void bm_transition_columns(benchmark::State& state) { bm_transition(state, Integrator::Columns); }
+void bm_transition_blocks(benchmark::State& state) { bm_transition(state, Integrator::Blocks); }
+void bm_transition_magnus(benchmark::State& state) { bm_transition(state, Integrator::Magnus); }
 
 }  // namespace
 }  // namespace imra
@@ -155,5 +173,7 @@ BENCHMARK(imra::bm_state_matrices)->Name("BM_StateMatrices72")->Arg(6)->Arg(9)->
 BENCHMARK(imra::bm_transition_columns)->Name("BM_TransitionMatrixColumns")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)
     ->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(imra::bm_transition_blocks)->Name("BM_TransitionMatrix")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
+    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(imra::bm_transition_magnus)->Name("BM_TransitionMatrixMagnus")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
     ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK_MAIN();

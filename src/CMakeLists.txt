@@ -46,6 +46,7 @@ add_library(imra_core
   solve/harmonic_balance_trim.cpp
   solve/cvode_integrator.cpp
   solve/transition_matrix.cpp
+  solve/magnus_transition.cpp
   solve/linear_periodic.cpp
   solve/quasilinearization.cpp
   solve/stability.cpp

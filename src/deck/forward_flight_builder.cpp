@@ -108,6 +108,7 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     ff.stability.requested = true;
     ff.stability.tolerance = f->real("TOL");
     ff.stability.route = choose(*f, stability_route_choices());
+    ff.stability.magnus = f->text("INTEGRATOR") == "MAGNUS";
   }
   if (const Card* a = deck.first("AIRFOIL")) {
     ff.aero.tip_loss = a->real("TIPLOSS");

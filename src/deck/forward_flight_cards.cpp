@@ -71,11 +71,14 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "has constant coefficients and the exponents are the eigenvalues of its state matrix A, one "
                "eigenproblem (checked: A at three azimuths must agree to round-off, else the transition matrix is "
                "used and the listing says why; doc/theory/constant-coefficient-exponents.md). ROUTE FLOQUET: always "
-               "the transition matrix.",
+               "the transition matrix. INTEGRATOR ADAMS integrates it by CVODE (Adams, column blocks); MAGNUS by the "
+               "fourth-order Magnus integrator with step doubling to TOL, an independent second method "
+               "(doc/theory/floquet.md, \"Magnus integrator\").",
                CardKind::Data, false, 0,
-               {real("TOL", D::None, "CVODE relative tolerance.").def("1.0e-11").gt(0).le(1e-6),
+               {real("TOL", D::None, "Relative tolerance of the transition matrix.").def("1.0e-11").gt(0).le(1e-6),
                 choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
-                    .def("AUTO")}});
+                    .def("AUTO"),
+                choice("INTEGRATOR", {"ADAMS", "MAGNUS"}, "Transition-matrix integrator.").def("ADAMS")}});
 
   r.push_back({"HUBLOAD", "Vibratory hub loads of the N-bladed rotor.",
                "For every converged forward-flight point: the blade's root loads over the azimuth (rotating hub "

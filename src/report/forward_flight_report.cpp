@@ -315,7 +315,8 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
       if (p.stability->eigen_route())
         o << "  point " << p.label << "   (" << p.stability->route << ": one eigenproblem, no transition matrix)\n";
       else
-        o << "  point " << p.label << "   (" << p.stability->steps << " CVODE steps"
+        o << "  point " << p.label << "   (" << p.stability->steps
+          << (p.stability->magnus ? " Magnus steps, all step doublings" : " CVODE steps")
           << (p.stability->route_note.empty() ? std::string() : "; " + p.stability->route_note) << ")\n";
       exponents_table(o, *p.stability);
     }
@@ -467,6 +468,9 @@ void forward_flight_json(nlohmann::json& j, const model::AnalysisCase& ac, const
     if (first->stability)
       j["stability"] = {{"converged", true},
                         {"route", first->stability->route},
+                        {"integrator", first->stability->eigen_route() ? "none"
+                                       : first->stability->magnus    ? "Magnus"
+                                                                     : "CVODE Adams"},
                         {"exponents", exponents_json(*first->stability)},
                         {"all", all_exponents_json(*first->stability)}};
   }

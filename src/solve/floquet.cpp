@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solve/magnus_transition.hpp"
+
 namespace imra::solve {
 
 TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const TransitionOptions& o) {
@@ -14,7 +16,7 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   // (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
-    h = transition_history(A, n, {o.period}, ode, o.threads);
+    h = o.magnus ? magnus_transition_history(A, n, {o.period}, ode) : transition_history(A, n, {o.period}, ode, o.threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("Floquet ") + e.what());
   }

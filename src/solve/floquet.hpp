@@ -24,6 +24,7 @@ struct TransitionOptions {
   double absolute_tolerance = 1e-13;
   long max_steps = 200000;
   int threads = 2;  // columns integrated concurrently
+  bool magnus = false;  // the Magnus integrator (serial, step doubling) instead of CVODE Adams
 };
 
 struct TransitionMatrix {

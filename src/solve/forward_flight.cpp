@@ -290,6 +290,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         StabilityOptions so;
         so.relative_tolerance = ff.stability.tolerance;
         so.route = ff.stability.route;
+        so.magnus = ff.stability.magnus;
         so.parallel = &par;
         const Stopwatch stability_clock;
         StabilityResult s = floquet_stability(eq, fp.flight, fp.response, so);

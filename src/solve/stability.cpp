@@ -134,11 +134,13 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
   to.relative_tolerance = o.relative_tolerance;
   to.absolute_tolerance = 1e-2 * o.relative_tolerance;
   to.threads = o.parallel ? o.parallel->threads() : 2;
+  to.magnus = o.magnus;
   const TransitionMatrix T = transition_matrix([&interp](double psi, Eigen::MatrixXd& M) { interp.evaluate(psi, M); },
                                                eq.state_size(), to);
   Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(A.front().rows(), A.front().cols());
   for (const auto& a : A) A0 += a / static_cast<double>(A.size());
   s.steps = T.steps;
+  s.magnus = o.magnus;
   s.all = identify_all_exponents(characteristic_exponents(T.phi), A0, eq.mode_frequencies());
   s.modes = mode_exponents(s.all, eq.mode_labels());
   return s;

@@ -50,6 +50,7 @@ struct StabilityResult {
   // the constant-coefficient route was not taken ("" when it was, or was not asked).
   std::string route = "Floquet transition matrix";
   std::string route_note;
+  bool magnus = false;  // the transition matrix came from the Magnus integrator (steps: Magnus steps)
   bool eigen_route() const { return route != "Floquet transition matrix"; }
 };
 
@@ -61,6 +62,7 @@ using model::StabilityRoute;
 struct StabilityOptions {
   double relative_tolerance = 1e-11;  // CVODE, transition matrix
   StabilityRoute route = StabilityRoute::Automatic;
+  bool magnus = false;  // transition matrix by the Magnus integrator (solve/magnus_transition.hpp)
   // Threads of the linearizations and of the transition-matrix columns (null: one thread
   // for the linearizations, two for the columns).
   const ParallelEquations* parallel = nullptr;

@@ -1,5 +1,6 @@
 #include "solve/fourier.hpp"
 #include "solve/transition_matrix.hpp"
+#include "solve/magnus_transition.hpp"
 
 #include <gtest/gtest.h>
 
@@ -132,6 +133,66 @@ TEST(ParallelFor, EveryIndexOnceAndFirstErrorRethrown) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_STREQ(e.what(), "index 4");
+  }
+}
+
+// The Magnus integrator (solve/magnus_transition.hpp): exact for a constant A whatever the step
+// (the oscillator's closed form to round-off), fourth order on a periodic A (halving the step
+// divides the error by about 16), and within its tolerance of the column-by-column Adams
+// integrator at rtol 1e-13 on the periodic chain; a tolerance it cannot reach is reported with
+// its history.
+TEST(MagnusTransition, ExactForConstantCoefficients) {
+  const double w = 9.3;  // stiff for the step: 64 steps per period, w h = 0.9
+  std::vector<double> t;
+  for (int k = 1; k <= 8; ++k) t.push_back(2 * std::numbers::pi * k / 8);
+  OdeOptions o;
+  o.relative_tolerance = 1e-12;
+  o.absolute_tolerance = 1e-14;
+  const TransitionHistory h = magnus_transition_history(oscillator(w), 2, t, o);
+  EXPECT_EQ(h.steps, 64 + 128);  // the first doubling already agrees
+  for (size_t k = 0; k < t.size(); ++k) {
+    Eigen::Matrix2d ref;
+    ref << std::cos(w * t[k]), std::sin(w * t[k]) / w, -w * std::sin(w * t[k]), std::cos(w * t[k]);
+    EXPECT_LT((h.phi[k] - ref).cwiseAbs().maxCoeff(), 1e-12) << "t = " << t[k];
+  }
+}
+
+TEST(MagnusTransition, FourthOrderAndAgreesWithAdamsOnThePeriodicChain) {
+  OdeOptions tight;
+  tight.relative_tolerance = 1e-13;
+  tight.absolute_tolerance = 1e-15;
+  const std::vector<double> t{0.5 * std::numbers::pi, 2.0 * std::numbers::pi};
+  const TransitionHistory ref = transition_history(chain(), 10, t, tight, 2, {.column_blocks = 10, .newton = true});
+  // A fixed step count: with a tolerance anything meets, the first doubling (steps / 2 -> steps) is returned.
+  auto fixed = [&](int steps) {
+    OdeOptions loose;
+    loose.relative_tolerance = 1e300;
+    return magnus_transition_history(chain(), 10, t, loose, {.initial_steps = steps / 2, .max_steps = steps}).phi.back();
+  };
+  const double e1 = (fixed(256) - ref.phi.back()).cwiseAbs().maxCoeff();
+  const double e2 = (fixed(512) - ref.phi.back()).cwiseAbs().maxCoeff();
+  EXPECT_GT(e1 / e2, 12.0);
+  EXPECT_LT(e1 / e2, 20.0);
+
+  OdeOptions o;
+  o.relative_tolerance = 1e-10;
+  o.absolute_tolerance = 1e-12;
+  const TransitionHistory m = magnus_transition_history(chain(), 10, t, o);
+  for (size_t k = 0; k < t.size(); ++k) {
+    const double scale = ref.phi[k].cwiseAbs().maxCoeff();
+    EXPECT_LT((m.phi[k] - ref.phi[k]).cwiseAbs().maxCoeff(), 1e-9 * scale) << k;
+  }
+
+  o.relative_tolerance = 1e-16;  // below round-off
+  o.absolute_tolerance = 0.0;
+  try {
+    magnus_transition_history(chain(), 10, t, o, {.initial_steps = 64, .max_steps = 256});
+    FAIL() << "no error";
+  } catch (const SolverError& e) {
+    EXPECT_NE(std::string(e.what()).find("tolerance not reached with 256 steps per period (steps: error estimate / "
+                                         "tolerance, 128: "),
+              std::string::npos)
+        << e.what();
   }
 }
 
