@@ -131,7 +131,7 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
-target_link_libraries(imra_unit_tests PRIVATE imra_app GTest::gtest_main)
+target_link_libraries(imra_unit_tests PRIVATE imra_app imra_validation GTest::gtest_main)
 target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 imra_gtests(imra_unit_tests LABELS unit TIMEOUT 300
             SLOW RunCase.SweepMarksFailedPointsAndRunsTheOthers ForwardFlight.PropulsiveTrimBalancesWeightDragAndMoments
