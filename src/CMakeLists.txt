@@ -58,6 +58,7 @@ add_library(imra_core
   fem/displacement_field.cpp
   aero/inflow.cpp
   aero/airfoil_table.cpp
+  aero/dynamic_stall.cpp
   structure/blade_structural_operator.cpp
   structure/section_calibration.cpp
   report/output_set.cpp
