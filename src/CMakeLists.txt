@@ -46,6 +46,7 @@ add_library(imra_core
   solve/harmonic_balance_trim.cpp
   solve/cvode_integrator.cpp
   solve/transition_matrix.cpp
+  solve/magnus_transition.cpp
   solve/linear_periodic.cpp
   solve/quasilinearization.cpp
   solve/stability.cpp
@@ -59,7 +60,9 @@ add_library(imra_core
   aero/inflow.cpp
   aero/dynamic_inflow.cpp
   aero/airfoil_table.cpp
+  aero/dynamic_stall.cpp
   structure/blade_structural_operator.cpp
+  structure/section_calibration.cpp
   report/output_set.cpp
   report/listing.cpp
   report/basis_convergence_report.cpp
@@ -131,7 +134,7 @@ file(GLOB_RECURSE IMRA_UNIT_TESTS CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/report/*_test.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 add_executable(imra_unit_tests ${IMRA_UNIT_TESTS})
-target_link_libraries(imra_unit_tests PRIVATE imra_app GTest::gtest_main)
+target_link_libraries(imra_unit_tests PRIVATE imra_app imra_validation GTest::gtest_main)
 target_compile_definitions(imra_unit_tests PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 imra_gtests(imra_unit_tests LABELS unit TIMEOUT 300
             SLOW RunCase.SweepMarksFailedPointsAndRunsTheOthers ForwardFlight.PropulsiveTrimBalancesWeightDragAndMoments
