@@ -6,6 +6,9 @@
 
 #include "aero/dynamic_inflow.hpp"
 #include "solve/blade_equations.hpp"
+#include "solve/parallel_equations.hpp"
+#include "solve/periodic_response.hpp"
+#include "solve/quasilinearization.hpp"
 #include "solve/test_blade.hpp"
 
 namespace imra::solve {
@@ -140,6 +143,40 @@ TEST(InflowStates, ClosureLoadsAndTheAerodynamicHubLoads) {
   const HubLoads a0 = eq.aerodynamic_hub_loads(z, z, z, psi, f);
   EXPECT_GT(a0.force[2], 0.0);
   EXPECT_GT(-a0.moment[1], 0.0);
+}
+
+}  // namespace imra::solve
+
+namespace imra::solve {
+
+// The state matrices with the inflow states on 1 and on 2 threads are the same numbers (each
+// azimuth is linearized on its own; doc/parallel.md).
+TEST(InflowStates, StateMatricesDoNotDependOnTheThreads) {
+  const test::Blade b = test::baseline();
+  model::StructuralOptions so;
+  so.path = model::StructuralPath::Explicit;
+  so.jacobian = model::JacobianMethod::Analytic;
+  AeroOptions ao;
+  ao.inflow_states = true;
+  const BladeEquations eq(b.rotor, b.modes, b.basis, 8, so, ao);
+  FlightState f;
+  f.controls = {0.15, 0.02, -0.05};
+  f.stream.mu_x = 0.2;
+  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
+  const aero::PittPeters p = aero::pitt_peters({0.2, 0.03, 0.04});
+  f.inflow_states.apparent_mass = p.M;
+  f.inflow_states.gain_inverse = p.L_inverse;
+  f.inflow_states.thrust_weight = 0.0;
+  f.inflow_states.moment_weight = 0.5 * b.rotor.n_blades;
+  PeriodicResponse r;
+  const int N = 8, n = eq.size();
+  for (int j = 0; j < N; ++j) r.psi.push_back(2 * M_PI * j / N);
+  r.y = Eigen::MatrixXd::Zero(n, N), r.yd = r.y, r.ydd = r.y;
+  for (int j = 0; j < N; ++j) r.y(0, j) = 0.01 * std::cos(r.psi[static_cast<size_t>(j)]);
+  const ParallelEquations one(1), two(2);
+  const std::vector<Eigen::MatrixXd> a = state_matrices(eq, f, r, &one), c = state_matrices(eq, f, r, &two);
+  ASSERT_EQ(a.front().rows(), 2 * n + 3);
+  for (int j = 0; j < N; ++j) EXPECT_EQ((a[static_cast<size_t>(j)] - c[static_cast<size_t>(j)]).cwiseAbs().maxCoeff(), 0.0);
 }
 
 }  // namespace imra::solve
