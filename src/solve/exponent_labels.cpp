@@ -32,6 +32,7 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
   // The averaged system's eigenvalues (upper half plane), and each mode's A0 frequency:
   // that of the eigenvalue it dominates most.
   std::vector<std::complex<double>> est;
+  std::vector<bool> est_of_mode;  // the A0 eigenvalue is dominated by a mode (not an extra state)
   std::vector<double> mode_estimate(vacuum.begin(), vacuum.end());
   mode_estimate.resize(static_cast<size_t>(n + extra), 0.0);
   std::vector<double> best_share(static_cast<size_t>(n + extra), -1.0);
@@ -41,6 +42,7 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
     est.push_back(s);
     const std::vector<double> p = modal_participation(es.eigenvectors().col(i), n, std::abs(s), extra);
     const int m = dominant(p);
+    est_of_mode.push_back(m < n);
     if (p[static_cast<size_t>(m)] > best_share[static_cast<size_t>(m)])
       best_share[static_cast<size_t>(m)] = p[static_cast<size_t>(m)], mode_estimate[static_cast<size_t>(m)] = s.imag();
   }
@@ -66,15 +68,18 @@ std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<Charact
       // With extra states the average A0 decouples the fixed-frame inflow states (their coupling
       // goes as cos psi, sin psi), so its eigenvalues are poor estimates of the coupled exponents'
       // damping (doc/theory/dynamic-inflow.md, "Exponents and labels"): the A0 frequency nearest its
-      // own by frequency alone, on either branch; but an exponent that is then dominated by an inflow
+      // own by frequency alone among the modes' A0 eigenvalues, on either branch; but an exponent that is
+      // then dominated by an inflow
       // state takes that state's A0 frequency.
       double best = std::numeric_limits<double>::max(), freq = im;
-      for (const auto& s : est)
+      for (size_t k = 0; k < est.size(); ++k) {
+        if (!est_of_mode[k]) continue;  // the modes' A0 frequencies only
         for (double sign : {1.0, -1.0}) {
-          const double f = resolve_frequency(im, sign * s.imag());
-          const double d = std::abs(sign * f - s.imag());
+          const double f = resolve_frequency(im, sign * est[k].imag());
+          const double d = std::abs(sign * f - est[k].imag());
           if (d < best) best = d, freq = f;
         }
+      }
       const int m = dominant(modal_participation(c.eigenvector, n, std::hypot(re, freq), extra));
       if (m >= n) {
         const double w = mode_estimate[static_cast<size_t>(m)];
