@@ -69,10 +69,10 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
       "against azimuth, Fig. 2) and DAMPING (damping of the mode MODE against the sweep parameter, Figs. 5-6) "
       "from one or more results files (one RESULTS card each, overlaid); ROOTLOC (root locus along the sweep) "
       "from one results file; HUBLOAD (root loads against azimuth and the pN/rev hub-load bar chart) from one "
-      "results file with hub loads. FILE is the output name in the output folder (blank: <spec file stem>.png). File "
+      "results file with hub loads; STALL (dynamic-stall loop of a pitching airfoil) from a STALLPT card. FILE is the output name in the output folder (blank: <spec file stem>.png). File "
       "names are resolved relative to the specification file.",
       false, 1,
-      {choice("KIND", {"FAN", "MODES", "VALID", "STRESS", "SECTION", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOAD"},
+      {choice("KIND", {"FAN", "MODES", "VALID", "STRESS", "SECTION", "TIPRESP", "DAMPING", "ROOTLOC", "HUBLOAD", "STALL"},
               "Figure kind.")
            .req(),
        text("FILE", "Output file name (.png); blank = <spec stem>.png."),
@@ -134,6 +134,30 @@ void declare_plot_cards(std::vector<CardSpec>& r) {
                      "free-field form; LABEL cannot contain ','.",
                      true, 0, std::move(f), C::PlotSpec));
   }
+
+  r.push_back(card(
+      "STALLPT", "The pitching airfoil of a STALL figure.",
+      "A two-dimensional airfoil pitching about its three-quarter chord, alpha = MEAN + AMP sin(k s) (s in "
+      "semichords travelled, K = omega b / U), through the Leishman-Beddoes dynamic-stall model "
+      "(doc/theory/unsteady-airfoil.md) driven by the static data of the C81 table TABLE at Mach MACH (the "
+      "normal-force slope is the table's at alpha = 0). TP, TF, TV and TVL are the pressure, separation-point, "
+      "vortex and vortex-passage time constants in semichords and CN1 the critical normal force of "
+      "leading-edge separation: the defaults are values quoted for a NACA 0012 section near M = 0.3 "
+      "(Leishman and Beddoes 1989). The figure draws the normal force and quarter-chord moment of the last of "
+      "six cycles beside the table's static curves. TABLE is relative to the specification file; nothing is "
+      "read from a results file.",
+      false, 0,
+      {text("TABLE", "C81 airfoil table (free-field form for long names).").req(),
+       real("MACH", "Mach number of the table look-up.").def("0.3").ge(0).lt(1),
+       real("MEAN", "Mean angle of attack, deg.").def("10.0").ge(-30).le(30),
+       real("AMP", "Pitch amplitude, deg.").def("10.0").gt(0).le(30),
+       real("K", "Reduced frequency omega b / U.").def("0.1").gt(0).le(2),
+       real("TP", "Pressure lag time constant, semichords.").def("1.7").gt(0),
+       real("TF", "Separation-point lag time constant, semichords.").def("3.0").gt(0),
+       real("TV", "Vortex lift decay time constant, semichords.").def("6.0").gt(0),
+       real("TVL", "Vortex passage time, semichords.").def("7.0").gt(0),
+       real("CN1", "Critical normal force (leading-edge separation).").def("1.31").gt(0)},
+      C::PlotSpec));
 
   r.push_back(
       card("SHEAR", "Shear stress-strain laws of a STRESS figure.",

@@ -17,6 +17,7 @@ add_library(imra_figures STATIC
   tip_response.cpp
   hub_loads.cpp
   damping_sweep.cpp
+  dynamic_stall_loop.cpp
   root_locus.cpp
   figure_output.cpp
   figure_spec.cpp

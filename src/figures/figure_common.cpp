@@ -29,13 +29,15 @@ std::string kind_name(Kind k) {
       return "ROOTLOC";
     case Kind::HubLoads:
       return "HUBLOAD";
+    case Kind::Stall:
+      return "STALL";
   }
   return "?";
 }
 
 std::optional<Kind> parse_kind(std::string_view s) {
   for (Kind k : {Kind::Fan, Kind::Modes, Kind::Valid, Kind::Stress, Kind::Section, Kind::TipResponse, Kind::Damping,
-                 Kind::RootLocus, Kind::HubLoads})
+                 Kind::RootLocus, Kind::HubLoads, Kind::Stall})
     if (kind_name(k) == s) return k;
   return std::nullopt;
 }
@@ -53,6 +55,8 @@ std::pair<int, int> default_size(Kind k) {
       return {1000, 900};
     case Kind::RootLocus:
       return {1000, 750};
+    case Kind::Stall:
+      return {1000, 900};
     default:
       return {1000, 700};
   }

@@ -21,7 +21,7 @@ class FigureError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-enum class Kind { Fan, Modes, Valid, Stress, Section, TipResponse, Damping, RootLocus, HubLoads };
+enum class Kind { Fan, Modes, Valid, Stress, Section, TipResponse, Damping, RootLocus, HubLoads, Stall };
 
 // "FAN", "MODES", "VALID", "STRESS", "SECTION", "TIPRESP", "DAMPING", "ROOTLOC" (the card choices).
 std::string kind_name(Kind k);

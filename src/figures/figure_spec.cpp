@@ -14,6 +14,7 @@
 #include "deck/shear_table.hpp"
 #include "figures/box_section.hpp"
 #include "figures/damping_sweep.hpp"
+#include "figures/dynamic_stall_loop.hpp"
 #include "figures/fan_diagram.hpp"
 #include "figures/mode_shapes.hpp"
 #include "figures/root_locus.hpp"
@@ -115,6 +116,7 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
                         {"REFLAB", false, kind == Kind::Valid},
                         {"REFPTS", false, kind == Kind::Damping},
                         {"SHEAR", kind == Kind::Stress, kind == Kind::Stress},
+                        {"STALLPT", kind == Kind::Stall, kind == Kind::Stall},
                         {"BOXSEC", kind == Kind::Section, kind == Kind::Section}};
   for (const Need& n : needs) {
     const Card* c = d.first(n.card);
@@ -278,6 +280,35 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
     }
   }
 
+  StallLoopData stall;
+  std::string stall_shown, stall_sha;
+  if (const Card* sc = d.first("STALLPT"); sc && kind == Kind::Stall) {
+    const fs::path p = resolve(*sc, sc->text("TABLE"));
+    stall_shown = shown(p);
+    if (std::string why = unreadable(p); !why.empty()) {
+      field_error(diag, *sc, "TABLE",
+                  ": cannot read C81 table '" + sc->text("TABLE") + "' (" + shown(fs::absolute(p)) + "): " + why);
+    } else {
+      try {
+        stall.table = aero::AirfoilTable::read_c81(p.string());
+        std::string bytes;
+        if (read_bytes(p, bytes)) stall_sha = deck::sha256_hex(bytes);
+      } catch (const std::exception& e) {
+        field_error(diag, *sc, "TABLE", ": " + std::string(e.what()));
+      }
+    }
+    stall.table_name = p.filename().string();
+    stall.mach = sc->real("MACH");
+    stall.mean_deg = sc->real("MEAN");
+    stall.amplitude_deg = sc->real("AMP");
+    stall.k = sc->real("K");
+    stall.parameters.Tp = sc->real("TP");
+    stall.parameters.Tf = sc->real("TF");
+    stall.parameters.Tv = sc->real("TV");
+    stall.parameters.Tvl = sc->real("TVL");
+    stall.parameters.cn1 = sc->real("CN1");
+  }
+
   ShearLawData sdata;
   std::string table_sha, table_shown;
   if (const Card* sc = d.first("SHEAR"); sc && kind == Kind::Stress) {
@@ -374,6 +405,11 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
         break;
       case Kind::HubLoads:
         job.figure = hub_loads_figure(results, o, results_name);
+        break;
+      case Kind::Stall:
+        job.figure = dynamic_stall_loop(stall, o);
+        prov.extra.emplace_back("data-file", stall_shown);
+        prov.extra.emplace_back("data-sha256", stall_sha);
         break;
     }
     job.metadata = png_metadata(prov, kind, job.figure.title);

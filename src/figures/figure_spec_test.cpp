@@ -316,6 +316,42 @@ TEST(FigureSpec, DampingReferencePoints) {
       << diagnostics_text(d3);
 }
 
+// STALL: the dynamic-stall loop of a pitching airfoil from a C81 table (no results file): two
+// panels (normal force, moment), each with the static curve and the closed loop of one cycle,
+// the lift overshooting the static maximum; an unreadable table is an error at its field.
+TEST(FigureSpec, DynamicStallLoop) {
+  SpecFolder f;
+  const std::string table = std::string(IMRA_SOURCE_DIR) + "/decks/airfoils/synthetic0012.c81";
+  const std::string spec = f.spec("stall.spec", "FIGURE, STALL\nSTALLPT, " + table + ", 0.3, 10.0, 10.0, 0.1\nENDDATA\n");
+  deck::Diagnostics diag;
+  const auto job = read_plot_spec(spec, {}, diag);
+  ASSERT_TRUE(job) << diagnostics_text(diag);
+  ASSERT_EQ(job->figure.panels.size(), 2u);
+  const auto& cn = job->figure.panels[0].series;
+  ASSERT_EQ(cn.size(), 2u);
+  const plot::Series& stat = cn[0];
+  const plot::Series& loop = cn[1];
+  EXPECT_EQ(loop.x.front(), loop.x.back());
+  EXPECT_EQ(loop.y.front(), loop.y.back());
+  EXPECT_NEAR(*std::min_element(loop.x.begin(), loop.x.end()), 0.0, 0.01);
+  EXPECT_NEAR(*std::max_element(loop.x.begin(), loop.x.end()), 20.0, 0.01);
+  EXPECT_GT(*std::max_element(loop.y.begin(), loop.y.end()), 1.2 * *std::max_element(stat.y.begin(), stat.y.end()));
+  std::map<std::string, std::string> meta(job->metadata.text.begin(), job->metadata.text.end());
+  EXPECT_EQ(meta["figure-kind"], "STALL");
+  EXPECT_EQ(meta["data-sha256"].size(), 64u);
+
+  const std::string bad = f.spec("bad.spec", "FIGURE, STALL\nSTALLPT, nowhere.c81\nENDDATA\n");
+  deck::Diagnostics d2;
+  EXPECT_FALSE(read_plot_spec(bad, {}, d2));
+  EXPECT_NE(diagnostics_text(d2).find(bad + ":2:10: error: STALLPT field 2 (TABLE): cannot read C81 table 'nowhere.c81'"),
+            std::string::npos)
+      << diagnostics_text(d2);
+  const std::string none = f.spec("none.spec", "FIGURE, STALL\nENDDATA\n");
+  deck::Diagnostics d3;
+  EXPECT_FALSE(read_plot_spec(none, {}, d3));
+  EXPECT_NE(diagnostics_text(d3).find("FIGURE field 2 (KIND) = STALL needs a STALLPT card"), std::string::npos) << diagnostics_text(d3);
+}
+
 TEST(FigureSpec, ForwardFlightCardErrors) {
   SpecFolder f;
   const std::string r0 = test::testdata("sweep_ply_0.json");
