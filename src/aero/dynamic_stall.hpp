@@ -118,6 +118,16 @@ inline DynamicStallVector steady_dynamic_stall_states(const DynamicStallParamete
   return {xa[0], xa[1], p.cn_alpha * alpha34, static_separation_point(cn_static, p.cn_alpha, alpha34), 0.0, 0.0};
 }
 
+// The centre-of-pressure constants K0, K1, K2 (m kept) fitted to static data, Leishman and
+// Beddoes' procedure: at every angle of [alpha_min, alpha_max] (step 0.25 deg) where |c_n,s| > 0.05,
+// (c_m,s - c_m0) / c_n,s = K0 + K1 (1 - f_s) + K2 sin(pi f_s^m) in the least-squares sense; c_m0 is
+// the static moment at alpha = 0. Returns p with cm0, K0, K1, K2 replaced, and the largest moment
+// residual |c_m,s - c_m,model| of the fit in `residual` (if given).
+using StaticMoment = std::function<double(double alpha)>;
+DynamicStallParameters fit_centre_of_pressure(DynamicStallParameters p, const StaticNormalForce& cn_static,
+                                              const StaticMoment& cm_static, double alpha_min, double alpha_max,
+                                              double* residual = nullptr);
+
 // A pitching airfoil, alpha(s) = mean + amplitude sin(k s) (k = omega b / U; alpha at the
 // three-quarter chord, no plunge), marched by classical RK4 with `steps` steps per cycle from the
 // steady state at the mean angle; the last of `cycles` cycles is returned.

@@ -108,3 +108,25 @@ TEST(DynamicStall, OscillatingThroughStall) {
 }
 
 }  // namespace imra::aero
+
+namespace imra::aero {
+// The centre-of-pressure fit recovers the constants that made the static moment, and with them the
+// quasi-static loop's moment is the static moment.
+TEST(DynamicStall, CentreOfPressureFitRecoversTheLaw) {
+  DynamicStallParameters truth;
+  truth.cm0 = 0.01, truth.K0 = -0.01, truth.K1 = -0.12, truth.K2 = 0.05;
+  const StaticNormalForce cn = stalling(truth.cn_alpha);
+  const StaticMoment cm = [&](double a) {
+    const double f = f_fit(a);
+    return truth.cm0 + (truth.K0 + truth.K1 * (1 - f) + truth.K2 * std::sin(std::numbers::pi * std::pow(f, truth.m))) * cn(a);
+  };
+  DynamicStallParameters start;  // the NACA 0012 defaults
+  double residual = 1.0;
+  const DynamicStallParameters p = fit_centre_of_pressure(start, cn, cm, -5 * kDeg, 25 * kDeg, &residual);
+  EXPECT_NEAR(p.cm0, truth.cm0, 1e-15);
+  EXPECT_NEAR(p.K0, truth.K0, 1e-9);
+  EXPECT_NEAR(p.K1, truth.K1, 1e-9);
+  EXPECT_NEAR(p.K2, truth.K2, 1e-9);
+  EXPECT_LT(residual, 1e-10);
+}
+}  // namespace imra::aero

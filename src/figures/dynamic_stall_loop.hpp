@@ -17,7 +17,9 @@ struct StallLoopData {
   std::string table_name;  // for the legend
   double mach = 0.3;
   double mean_deg = 10.0, amplitude_deg = 10.0, k = 0.1;
-  aero::DynamicStallParameters parameters;  // cn_alpha is replaced by the table's slope at alpha = 0
+  // cn_alpha is replaced by the table's slope at alpha = 0, cm0 and K0..K2 by the centre-of-pressure
+  // law fitted to the table's static moment over the plotted angles (aero::fit_centre_of_pressure).
+  aero::DynamicStallParameters parameters;
 };
 
 // The table's static normal force cl cos alpha + cd sin alpha at the data's Mach number.
