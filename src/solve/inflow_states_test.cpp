@@ -153,19 +153,8 @@ namespace imra::solve {
 // azimuth is linearized on its own; doc/parallel.md).
 TEST(InflowStates, StateMatricesDoNotDependOnTheThreads) {
   const test::Blade b = test::baseline();
-  model::StructuralOptions so;
-  so.path = model::StructuralPath::Explicit;
-  so.jacobian = model::JacobianMethod::Analytic;
-  AeroOptions ao;
-  ao.inflow_states = true;
-  const BladeEquations eq(b.rotor, b.modes, b.basis, 8, so, ao);
-  FlightState f;
-  f.controls = {0.15, 0.02, -0.05};
-  f.stream.mu_x = 0.2;
-  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
-  const aero::PittPeters p = aero::pitt_peters({0.2, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
+  const BladeEquations eq = with_states(b, true);
+  FlightState f = flight(b);
   f.inflow_states.thrust_weight = 0.0;
   f.inflow_states.moment_weight = 0.5 * b.rotor.n_blades;
   PeriodicResponse r;
