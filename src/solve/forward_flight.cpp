@@ -44,7 +44,8 @@ std::string response_history(const PeriodicResponse& r) {
 
 PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, const FlightState& f,
                             const PeriodicResponse& start, const model::ResponseSpec& rs,
-                            const Eigen::MatrixXd& hb_coefficients, const ParallelEquations& par) {
+                            const Eigen::MatrixXd& hb_coefficients, const ParallelEquations& par,
+                            QuasilinearizationChord* chord = nullptr) {
   switch (m) {
     case model::ResponseMethod::Quasilinearization: {
       QuasilinearizationOptions o;
@@ -52,7 +53,7 @@ PeriodicResponse run_method(model::ResponseMethod m, const BladeEquations& eq, c
       o.tolerance = rs.tolerance;
       o.max_iterations = rs.max_iterations;
       o.parallel = &par;
-      return quasilinearization(eq, f, start, o);
+      return quasilinearization(eq, f, start, o, chord);
     }
     case model::ResponseMethod::HarmonicBalance: {
       HarmonicBalanceOptions o;
@@ -230,9 +231,12 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     try {
       const model::ResponseSpec& rs = ff.response;
       PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
+      // The trim corrections' solves reuse the previous solve's A(psi) (chord method,
+      // doc/theory/periodic-response.md, "Chord iterations").
+      QuasilinearizationChord chord;
       for (int it = 0; it <= 8; ++it) {
         const Stopwatch response_clock;
-        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par);
+        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par, &chord);
         fp.timing.response_cpu += response_clock.cpu();
         fp.timing.response_wall += response_clock.wall();
         fp.timing.response_iterations += static_cast<int>(fp.response.history.size());

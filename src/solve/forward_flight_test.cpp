@@ -267,6 +267,39 @@ TEST(ForwardFlight, WindTunnelTrimZeroesTheFirstHarmonicFlapping) {
   EXPECT_NEAR(rotor_loads(eq, tr.response, tr.flight).force[2], 0.006, 1e-10);
 }
 
+TEST(ForwardFlight, ChordIterationsReachTheNewtonResponse) {
+  // The trim correction's solves reuse the previous solve's linearizations (chord method): at
+  // a second flight state (controls moved as a trim correction moves them) the chord solve must
+  // converge on the true residual to the same response as Newton's, and must have used the chord.
+  const Blade b = baseline();
+  const BladeEquations eq = explicit_equations(b);
+  FlightState f1;
+  f1.controls = {0.15, 0.02, -0.08};
+  f1.stream = {0.3, 0.0, 0.02, 0.01, 0.0, 0.0};
+  FlightState f2 = f1;
+  f2.controls = {0.1505, 0.0196, -0.0803};
+  QuasilinearizationOptions o;
+  o.azimuths = 36;
+  o.tolerance = 1e-10;
+  const PeriodicResponse start = steady_response(eq, f1);
+  QuasilinearizationChord chord;
+  const PeriodicResponse r1 = quasilinearization(eq, f1, start, o, &chord);
+  ASSERT_TRUE(r1.converged);
+  ASSERT_EQ(chord.jacobians.size(), 36u);
+  EXPECT_EQ(chord.chord_iterations, 0);
+  const int newton_before = chord.newton_iterations;
+  const PeriodicResponse with_chord = quasilinearization(eq, f2, r1, o, &chord);
+  const PeriodicResponse newton = quasilinearization(eq, f2, r1, o);
+  ASSERT_TRUE(with_chord.converged);
+  ASSERT_TRUE(newton.converged);
+  EXPECT_GE(chord.chord_iterations, 1);
+  EXPECT_EQ(chord.newton_iterations, newton_before);  // the reused Jacobians sufficed
+  EXPECT_LE(max_residual(eq, with_chord, f2), 1e-10);
+  const double scale = newton.y.cwiseAbs().maxCoeff();
+  EXPECT_GT((newton.y - r1.y).cwiseAbs().maxCoeff(), 1e-6 * scale);  // the controls did move it
+  EXPECT_LT((with_chord.y - newton.y).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, scale));
+}
+
 TEST(ForwardFlight, QuasilinearizationConvergesQuadratically) {
   // Newton in function space: from the harmonic-balance start, each iteration
   // roughly squares the residual.

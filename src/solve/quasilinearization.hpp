@@ -23,10 +23,23 @@ struct QuasilinearizationOptions {
   const ParallelEquations* parallel = nullptr;
 };
 
+// The chord method across successive solves (doc/theory/periodic-response.md, "Chord
+// iterations"): the linearizations K, C, M (and so A(psi)) of an earlier solve, reused with the
+// residuals of the current iterate while they shrink fast enough. Empty: the first solve fills it.
+struct QuasilinearizationChord {
+  std::vector<StateLinearization> jacobians;  // one per azimuth, from the last Newton iteration
+  double contraction = 0.25;  // a chord iteration must cut max |R| at least this much, else Newton
+  int chord_iterations = 0;   // counters over all solves that used this object
+  int newton_iterations = 0;
+};
+
 // From `start` (any grid: resampled to the options' azimuths). The returned
 // response has converged == false (and its history) if the tolerance was not met.
+// With `chord`, an iteration reuses chord->jacobians (when there are some, of the same number of
+// azimuths) instead of linearizing, and falls back to Newton when max |R| did not fall by
+// chord->contraction; convergence is judged on the true residual either way.
 PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& start,
-                                    const QuasilinearizationOptions& o);
+                                    const QuasilinearizationOptions& o, QuasilinearizationChord* chord = nullptr);
 
 // The linearized system x' = A(psi) x, x = (y, y'), at the azimuths of a response:
 //   A = [0 I; -M^-1 K  -M^-1 C]
