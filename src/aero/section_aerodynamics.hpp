@@ -164,4 +164,30 @@ inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s,
   return L;
 }
 
+// The aerodynamic loads' acceleration Jacobian in closed form (doc/theory/aerodynamic-operator.md,
+// "The acceleration Jacobian"): only the apparent-mass loads see z''. With b = c/2, mass =
+// pi rho b^2 and the mid-chord point r0 + eta_mid t2,
+//   dN/dz''_l = -mass (dr0_l + eta_mid dt2_l).t3,   dM/dz''_l = -mass b^2/8 dt2_l.t3,
+// N along t3 at mid-chord and M about t1 (section_aerodynamic_loads).
+inline void add_apparent_mass_acceleration_jacobian(const SectionAerodynamics& s, const AirfoilModel& af,
+                                                    double air_density, const inertia::SectionGeometry& g,
+                                                    inertia::AccelerationJacobian& J) {
+  using inertia::add;
+  using inertia::cross;
+  using inertia::dot;
+  using inertia::scale;
+  if (!af.noncirculatory) return;
+  constexpr double pi = 3.14159265358979323846;
+  const double c = s.chord, eta_mid = s.xa - 0.25 * c, b = 0.5 * c, mass = pi * air_density * b * b;
+  const Vec3<double> r_mid = add(g.r0, scale(eta_mid, g.t2)), arm = cross(r_mid, g.t3);
+  for (int l = 0; l < inertia::kLocalVariables; ++l) {
+    const double dN = -mass * dot(add(g.dr0[l], scale(eta_mid, g.dt2[l])), g.t3);
+    const double dM = -mass * (b * b / 8.0) * dot(g.dt2[l], g.t3);
+    for (int j = 0; j < inertia::kLocalVariables; ++j)
+      J.generalized[j][l] += dN * dot(g.t3, add(g.dr0[j], scale(eta_mid, g.dt2[j]))) + dM * dot(g.t3, g.dt2[j]);
+    J.force[l] = add(J.force[l], scale(dN, g.t3));
+    J.moment[l] = add(J.moment[l], add(scale(dN, arm), scale(dM, g.t1)));
+  }
+}
+
 }  // namespace imra::aero

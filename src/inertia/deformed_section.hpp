@@ -99,6 +99,30 @@ struct DeformedSection {
   std::array<Vec3<T>, kLocalVariables> dr0{}, dt2{}, dt3{};
 };
 
+// The plain values of a deformed section's position, triad and virtual displacements (the
+// scalar parts when T carries derivatives): what the loads' derivatives with respect to the
+// accelerations need (section_inertia.hpp, "acceleration Jacobian").
+struct SectionGeometry {
+  Vec3<double> r0{}, t1{}, t2{}, t3{};
+  std::array<Vec3<double>, kLocalVariables> dr0{}, dt2{}, dt3{};
+};
+template <typename T>
+SectionGeometry section_geometry(const DeformedSection<T>& d) {
+  SectionGeometry g;
+  for (int i = 0; i < 3; ++i) {
+    g.r0[i] = ad::scalar_part(value(d.r0[i]));
+    g.t1[i] = ad::scalar_part(value(d.t1[i]));
+    g.t2[i] = ad::scalar_part(value(d.t2[i]));
+    g.t3[i] = ad::scalar_part(value(d.t3[i]));
+    for (int k = 0; k < kLocalVariables; ++k) {
+      g.dr0[k][i] = ad::scalar_part(d.dr0[k][i]);
+      g.dt2[k][i] = ad::scalar_part(d.dt2[k][i]);
+      g.dt3[k][i] = ad::scalar_part(d.dt3[k][i]);
+    }
+  }
+  return g;
+}
+
 // The triad rows of [S](u'(v', w'), v', w', theta) in H, for any scalar S.
 template <typename S>
 std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S& wx, const S& theta) {

@@ -37,6 +37,14 @@ struct SectionLoads {
   Vec3<T> moment{};                              // resultant moment about the hub centre (H)
 };
 
+// The derivatives of a section's loads with respect to the accelerations z''_l of the local
+// variables (per unit length): the loads are linear in z'', so these depend on (z, z') only.
+// generalized[k][l] = d(dW/dz_k)/dz''_l, force[l] and moment[l] = d(resultants)/dz''_l.
+struct AccelerationJacobian {
+  std::array<std::array<double, kLocalVariables>, kLocalVariables> generalized{};
+  std::array<Vec3<double>, kLocalVariables> force{}, moment{};
+};
+
 template <typename T>
 Vec3<T> inertial_acceleration(const Vec3<TimeJet<T>>& r) {
   const Vec3<T> p = value(r), v = rate(r), a = acceleration(r);
@@ -66,6 +74,27 @@ SectionLoads<T> section_inertia_loads(const SectionInertia& s, const DeformedSec
   mom = add(mom, add(scale(m22, cross(t2, A2)), scale(m11, cross(t3, A3))));
   L.moment = scale(-1.0, mom);
   return L;
+}
+
+// The inertia loads' acceleration Jacobian in closed form (doc/theory/inertia-operator.md,
+// "The acceleration Jacobian"): r0'' = sum_l dr0_l z''_l + ..., ti'' = sum_l dti_l z''_l + ...
+// (the rest independent of z''), so da0/dz''_l = dr0_l and dAi/dz''_l = dti_l, and
+//   d(dW/dz_k)/dz''_l = -[m dr0_k.dr0_l + m e_g (dr0_k.dt2_l + dt2_k.dr0_l) + m km2^2 dt2_k.dt2_l
+//                         + m km1^2 dt3_k.dt3_l]
+// (minus the section's symmetric mass matrix in the local variables); the resultants likewise.
+inline void add_inertia_acceleration_jacobian(const SectionInertia& s, const SectionGeometry& g,
+                                              AccelerationJacobian& J) {
+  const double m = s.mass, meg = s.mass * s.eg, m22 = s.mass * s.km2_sq, m11 = s.mass * s.km1_sq;
+  for (int l = 0; l < kLocalVariables; ++l) {
+    for (int k = 0; k < kLocalVariables; ++k)
+      J.generalized[k][l] -= m * dot(g.dr0[k], g.dr0[l]) + meg * (dot(g.dr0[k], g.dt2[l]) + dot(g.dt2[k], g.dr0[l])) +
+                             m22 * dot(g.dt2[k], g.dt2[l]) + m11 * dot(g.dt3[k], g.dt3[l]);
+    const Vec3<double> f = add(scale(m, g.dr0[l]), scale(meg, g.dt2[l]));
+    Vec3<double> mom = add(scale(m, cross(g.r0, g.dr0[l])), scale(meg, add(cross(g.r0, g.dt2[l]), cross(g.t2, g.dr0[l]))));
+    mom = add(mom, add(scale(m22, cross(g.t2, g.dt2[l])), scale(m11, cross(g.t3, g.dt3[l]))));
+    J.force[l] = sub(J.force[l], f);
+    J.moment[l] = sub(J.moment[l], mom);
+  }
 }
 
 }  // namespace imra::inertia

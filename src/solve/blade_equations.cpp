@@ -4,6 +4,7 @@
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
+#include <type_traits>
 
 #include "fem/displacement_field.hpp"
 #include "ad/gradient.hpp"
@@ -227,10 +228,12 @@ void BladeEquations::local_state(const LoadPoint& p, const double* y, const doub
 
 // The section loads of one load point per unit length: the generalized forces of the six local
 // variables, then the hub force and moment (out[0..5], out[6..8], out[9..11]), for z given as
-// time jets of the scalar S (double, or ad::Gradient over the local directions).
+// time jets of the scalar S (double, or ad::Gradient over the local directions). With `accel`,
+// also their derivatives with respect to the six local accelerations z'' in closed form
+// (accel(r, l) = d out[r] / dz''_l; the loads are linear in z'').
 template <typename S>
 void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
-                                 double psi, const FlightState& f, S* out) const {
+                                 double psi, const FlightState& f, S* out, AccelerationJacobian* accel) const {
   using J = ad::TimeJet<S>;
   const J psi_j = ad::time_jet<S>(S(psi), S(1.0), S(0.0));
   const PitchControls& c = f.controls;
@@ -241,7 +244,8 @@ void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJe
   const J thetaG = ad::time_jet<S>(S(th + p.twist), S(thd), S(thdd));
   const inertia::DeformedSection<S> d = inertia::deformed_section(frame_, p.x, z, thetaG);
   inertia::SectionLoads<S> L = inertia::section_inertia_loads(p.inertia, d);
-  if (aerodynamics_ && p.aerodynamic) {
+  const bool aero = aerodynamics_ && p.aerodynamic;
+  if (aero) {
     const inertia::SectionLoads<S> A =
         aero::section_aerodynamic_loads(p.aero, airfoil_, rotor_.air_density, d, f.stream, psi_j);
     for (int k = 0; k < inertia::kLocalVariables; ++k) L.generalized[k] += A.generalized[k];
@@ -249,6 +253,16 @@ void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJe
   }
   for (int k = 0; k < inertia::kLocalVariables; ++k) out[k] = L.generalized[k];
   for (int i = 0; i < 3; ++i) out[6 + i] = L.force[i], out[9 + i] = L.moment[i];
+  if (accel) {
+    const inertia::SectionGeometry g = inertia::section_geometry(d);
+    inertia::AccelerationJacobian a;
+    inertia::add_inertia_acceleration_jacobian(p.inertia, g, a);
+    if (aero) aero::add_apparent_mass_acceleration_jacobian(p.aero, airfoil_, rotor_.air_density, g, a);
+    for (int l = 0; l < inertia::kLocalVariables; ++l) {
+      for (int k = 0; k < inertia::kLocalVariables; ++k) (*accel)(k, l) = a.generalized[k][l];
+      for (int i = 0; i < 3; ++i) (*accel)(6 + i, l) = a.force[l][i], (*accel)(9 + i, l) = a.moment[l][i];
+    }
+  }
 }
 
 // Q = sum_p w_p P_p^T g_p with P_p = [F_p; -(G_p y)^T] (Eq. 47's projection on the modes), and the hub
@@ -264,7 +278,7 @@ void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::Ve
   for (const LoadPoint& p : points_) {
     local_state(p, y.data(), yd.data(), ydd.data(), s);
     for (int k = 0; k < inertia::kLocalVariables; ++k) z[k] = ad::time_jet<double>(s.z[k], s.zd[k], s.zdd[k]);
-    point_loads<double>(p, z, psi, f, out);
+    point_loads<double>(p, z, psi, f, out, nullptr);
     for (int m = 0; m < n_; ++m) {
       double q = -out[inertia::kU] * s.Gy[m];
       for (int k = 0; k < 5; ++k)
@@ -277,17 +291,20 @@ void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::Ve
 
 // The loads and their derivatives with respect to the last `Blocks` of the blocks (y, y', y'')
 // (3: all, 1: y'' only), by the chain rule through the local variables: at each point the
-// section loads are differentiated in the 6 Blocks local directions (z, z', z'' of the same
-// blocks) by one ad::Gradient pass, then dL/dY = dL/dzeta dzeta/dY with dzeta/dY from the
-// modal fields and the foreshortening (doc/theory/blade-equations.md, "Linearization by local
-// derivatives"). dQ and dH have Blocks n columns.
+// section loads are differentiated in the local directions, z and z' by one ad::Gradient pass
+// over their 6 (Blocks - 1) directions, z'' in closed form (the loads are linear in z'':
+// section_inertia.hpp and section_aerodynamics.hpp, "acceleration Jacobian"), then
+// dL/dY = dL/dzeta dzeta/dY with dzeta/dY from the modal fields and the foreshortening
+// (doc/theory/blade-equations.md, "Linearization by local derivatives"). dQ and dH have Blocks n
+// columns.
 template <int Blocks>
 void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                                        const Eigen::VectorXd& ydd, double psi, const FlightState& f,
                                        Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
                                        Eigen::MatrixXd* dH) const {
-  constexpr int first = 3 - Blocks, kDirs = 6 * Blocks;
-  using Grad = ad::Gradient<kDirs>;
+  static_assert(Blocks == 1 || Blocks == 3, "y'' alone or all three blocks");
+  constexpr int first = 3 - Blocks, kAD = 6 * (Blocks - 1), kDirs = 6 * Blocks;
+  using Grad = std::conditional_t<(kAD > 0), ad::Gradient<(kAD > 0 ? kAD : 1)>, double>;
   const int n = n_;
   Q = Eigen::VectorXd::Zero(n);
   dQ = Eigen::MatrixXd::Zero(n, Blocks * n);
@@ -297,21 +314,28 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
   std::array<ad::TimeJet<Grad>, inertia::kLocalVariables> z;
   Grad out[kPointOutputs];
   Eigen::Matrix<double, kPointOutputs, kDirs> D;  // d(section loads) / d(local directions)
+  AccelerationJacobian Dacc;                      // its z'' columns
   Eigen::MatrixXd dL(kPointOutputs, Blocks * n);  // d(section loads) / d(modal blocks)
   Eigen::Matrix<double, kPointOutputs, 1> L;
   for (const LoadPoint& p : points_) {
     local_state(p, y.data(), yd.data(), ydd.data(), s);
     for (int k = 0; k < inertia::kLocalVariables; ++k) {
-      const double v[3] = {s.z[k], s.zd[k], s.zdd[k]};
-      Grad g[3];
-      for (int b = 0; b < 3; ++b) g[b] = b >= first ? Grad::variable(v[b], 6 * (b - first) + k) : Grad(v[b]);
-      z[k] = ad::time_jet<Grad>(g[0], g[1], g[2]);
+      if constexpr (kAD > 0) {
+        z[k] = ad::time_jet<Grad>(Grad::variable(s.z[k], k), Grad::variable(s.zd[k], 6 + k), Grad(s.zdd[k]));
+      } else {
+        z[k] = ad::time_jet<double>(s.z[k], s.zd[k], s.zdd[k]);
+      }
     }
-    point_loads<Grad>(p, z, psi, f, out);
+    point_loads<Grad>(p, z, psi, f, out, &Dacc);
     for (int r = 0; r < kPointOutputs; ++r) {
-      L[r] = out[r].a;
-      for (int c = 0; c < kDirs; ++c) D(r, c) = out[r].v[c];
+      if constexpr (kAD > 0) {
+        L[r] = out[r].a;
+        for (int c = 0; c < kAD; ++c) D(r, c) = out[r].v[c];
+      } else {
+        L[r] = out[r];
+      }
     }
+    D.template rightCols<6>() = Dacc;
     // dzeta/dY. z_k = F_k Y_B in its own block B (k < 5); the foreshortening rows:
     //   du = -Gy.dy,  du' = -Gy'.dy - Gy.dy',  du'' = -Gy''.dy - 2 Gy'.dy' - Gy.dy''.
     for (int B = first; B < 3; ++B) {

@@ -155,10 +155,11 @@ class BladeEquations {
     Eigen::VectorXd Gy, Gyd, Gydd;
   };
   static constexpr int kPointOutputs = 12;  // 6 generalized forces, hub force, hub moment
+  using AccelerationJacobian = Eigen::Matrix<double, kPointOutputs, inertia::kLocalVariables>;
   void local_state(const LoadPoint& p, const double* y, const double* yd, const double* ydd, LocalState& s) const;
   template <typename S>
   void point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z, double psi,
-                   const FlightState& f, S* out) const;
+                   const FlightState& f, S* out, AccelerationJacobian* accel) const;
   void generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                          double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub) const;
   template <int Blocks>
