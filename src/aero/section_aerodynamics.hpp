@@ -82,8 +82,10 @@ template <typename T>
 PointVelocity<T> relative_air_velocity(const inertia::DeformedSection<T>& d, double eta, const FreeStream& fs,
                                        const ad::TimeJet<T>& psi) {
   const double ps = ad::scalar_part(psi), cp = std::cos(ps), sp = std::sin(ps);
-  const Vec3<ad::TimeJet<T>> r = inertia::add(d.r0, inertia::scale(eta, d.t2));
-  const Vec3<T> p = inertia::value(r), v = inertia::rate(r), a = inertia::acceleration(r);
+  // r = r0 + eta t2 with its rate and acceleration.
+  const Vec3<T> p = inertia::add(inertia::value(d.r0), inertia::scale(eta, inertia::value(d.t2)));
+  const Vec3<T> v = inertia::add(inertia::rate(d.r0), inertia::scale(eta, inertia::rate(d.t2)));
+  const Vec3<T> a = inertia::add(inertia::acceleration(d.r0), inertia::scale(eta, inertia::acceleration(d.t2)));
   using D1 = ad::Dual<T, 1>;
   D1 r1(p[0]), c1{T(cp)}, s1{T(sp)};
   r1.v[0] = v[0], c1.v[0] = T(-sp), s1.v[0] = T(cp);
@@ -150,12 +152,18 @@ inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s,
     moment += -mass * (U * (0.5 * b) * pitch_rate + (b * b / 8.0) * pitch_acc);
   }
 
+  // dW/dz_j = force.(dr0_j + eta_ac dt2_j) + N t3.(dr0_j + eta_mid dt2_j) + M t3.dt2_j, grouped by
+  // the structure of the virtual displacements (inertia::kPositionVariables: dt2 = 0 and dr0 a
+  // constant; kTriadVariables: dr0 = 0).
   inertia::SectionLoads<T> L;
-  for (int j = 0; j < inertia::kLocalVariables; ++j) {
-    const Vec3<T> d_ac = add(d.dr0[j], scale(eta_ac, d.dt2[j]));
-    const Vec3<T> d_mid = add(d.dr0[j], scale(eta_mid, d.dt2[j]));
-    L.generalized[j] = dot(force, d_ac) + normal_nc * dot(t3, d_mid) + moment * dot(t3, d.dt2[j]);
+  const Vec3<T> on_r0 = add(force, scale(normal_nc, t3));
+  const Vec3<T> on_t2 = add(scale(eta_ac, force), scale(eta_mid * normal_nc + moment, t3));
+  for (int j : inertia::kPositionVariables) {
+    const Vec3<T>& e = d.dr0[j];
+    L.generalized[j] =
+        ad::scalar_part(e[0]) * on_r0[0] + ad::scalar_part(e[1]) * on_r0[1] + ad::scalar_part(e[2]) * on_r0[2];
   }
+  for (int j : inertia::kTriadVariables) L.generalized[j] = dot(on_t2, d.dt2[j]);
   const Vec3<T> r0 = inertia::value(d.r0);
   const Vec3<T> r_ac = add(r0, scale(eta_ac, t2)), r_mid = add(r0, scale(eta_mid, t2));
   const Vec3<T> f_nc = scale(normal_nc, t3);

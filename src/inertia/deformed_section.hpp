@@ -90,6 +90,11 @@ struct BladeFrame {
   }
 };
 
+// The local variables that move the elastic-axis point (r0 is linear in them: dr0/dz_k is a
+// constant blade-triad vector, dt/dz_k = 0) and those that turn the triad (dr0/dz_k = 0).
+inline constexpr int kPositionVariables[3] = {kV, kW, kU};
+inline constexpr int kTriadVariables[3] = {kVx, kWx, kPhi};
+
 // The deformed section at one spanwise station: elastic-axis point and triad,
 // each with value, rate and acceleration.
 template <typename T>
@@ -191,44 +196,26 @@ DeformedSection<T> deformed_section(const BladeFrame& f, double x, const std::ar
     // c, c', c'' as T, and the triad in doubles with its partials in them.
     const T c[9] = {value(z[kVx]), value(z[kWx]), value(th), rate(z[kVx]), rate(z[kWx]), rate(th),
                     acceleration(z[kVx]), acceleration(z[kWx]), acceleration(th)};
-    if (carries_no_derivatives(c, 6)) {
-      // Only c'' carries derivatives (the mass matrix, d/dy''): the triad and its rate do not
-      // depend on it, its acceleration linearly (t'' = ... + dt/dc_k c_k''), and the virtual
-      // displacements not at all: differentiate in the three c'' only.
-      using G3 = ad::Gradient<3>;
-      using J3 = TimeJet<G3>;
-      J3 cj[3];
+    // With derivatives in c'' too (nine directions) or, when c'' carries none (the AD pass of a
+    // linearization over z and z' only, the acceleration Jacobian being in closed form), in
+    // (c, c') alone: t'' = t_kl c_k' c_l' + t_k c_k'' with c'' a plain number.
+    const auto triad_by_chain_rule = [&](auto directions) {
+      constexpr int M = decltype(directions)::value;
+      using GM = ad::Gradient<M>;
+      using JM = TimeJet<GM>;
+      JM cj[3];
       for (int k = 0; k < 3; ++k)
-        cj[k] = ad::time_jet<G3>(G3(ad::scalar_part(c[k])), G3(ad::scalar_part(c[3 + k])),
-                                 G3::variable(ad::scalar_part(c[6 + k]), k));
-      const auto t = deformed_triad<J3>(f, cj[0], cj[1], cj[2]);
+        cj[k] = ad::time_jet<GM>(GM::variable(ad::scalar_part(c[k]), k), GM::variable(ad::scalar_part(c[3 + k]), 3 + k),
+                                 M == 9 ? GM::variable(ad::scalar_part(c[6 + k]), (6 + k) % M) : GM(ad::scalar_part(c[6 + k])));
+      const auto t = deformed_triad<JM>(f, cj[0], cj[1], cj[2]);
       Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-          (*out[i])[j] = ad::time_jet<T>(T(value(t[i][j]).a), T(rate(t[i][j]).a),
-                                         ad::compose(acceleration(t[i][j]), c + 6));
-      using D = ad::Dual<double, 3>;
-      const auto td = deformed_triad<D>(f, D::variable(ad::scalar_part(c[0]), 0), D::variable(ad::scalar_part(c[1]), 1),
-                                        D::variable(ad::scalar_part(c[2]), 2));
-      for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < 3; ++i) {
-          s.dt2[slot[k]][i] = T(td[1][i].v[k]);
-          s.dt3[slot[k]][i] = T(td[2][i].v[k]);
-        }
-      return s;
-    }
-    using G9 = ad::Gradient<9>;
-    using J9 = TimeJet<G9>;
-    J9 cj[3];
-    for (int k = 0; k < 3; ++k)
-      cj[k] = ad::time_jet<G9>(G9::variable(ad::scalar_part(c[k]), k), G9::variable(ad::scalar_part(c[3 + k]), 3 + k),
-                               G9::variable(ad::scalar_part(c[6 + k]), 6 + k));
-    const auto t = deformed_triad<J9>(f, cj[0], cj[1], cj[2]);
-    Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        (*out[i])[j] = ad::time_jet<T>(ad::compose(value(t[i][j]), c), ad::compose(rate(t[i][j]), c),
-                                       ad::compose(acceleration(t[i][j]), c));
+          (*out[i])[j] = ad::time_jet<T>(ad::compose(value(t[i][j]), c), ad::compose(rate(t[i][j]), c),
+                                         ad::compose(acceleration(t[i][j]), c));
+    };
+    if (carries_no_derivatives(c + 6, 3)) triad_by_chain_rule(std::integral_constant<int, 6>{});
+    else triad_by_chain_rule(std::integral_constant<int, 9>{});
     using G3 = ad::Gradient<3>;
     using D = ad::Dual<G3, 3>;
     D cd[3];

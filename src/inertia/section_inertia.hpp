@@ -18,6 +18,7 @@
 // are in the acceleration.
 #include <array>
 
+#include "ad/scalar_part.hpp"
 #include "inertia/deformed_section.hpp"
 
 namespace imra::inertia {
@@ -59,17 +60,22 @@ SectionLoads<T> section_inertia_loads(const SectionInertia& s, const DeformedSec
   const Vec3<T> A3 = inertial_acceleration(d.t3);
   const double m = s.mass, meg = s.mass * s.eg, m22 = s.mass * s.km2_sq, m11 = s.mass * s.km1_sq;
   SectionLoads<T> L;
-  for (int k = 0; k < kLocalVariables; ++k) {
-    T w = m * dot(a0, d.dr0[k]) + meg * (dot(a0, d.dt2[k]) + dot(A2, d.dr0[k])) + m22 * dot(A2, d.dt2[k]) +
-          m11 * dot(A3, d.dt3[k]);
-    L.generalized[k] = -w;
+  // dW/dz_k = -[m a0.dr0_k + m e_g (a0.dt2_k + A2.dr0_k) + m km2^2 A2.dt2_k + m km1^2 A3.dt3_k],
+  // grouped by the structure of the virtual displacements (kPositionVariables: dt = 0 and dr0 a
+  // constant; kTriadVariables: dr0 = 0).
+  const Vec3<T> F = add(scale(m, a0), scale(meg, A2));    // int rho a
+  const Vec3<T> G = add(scale(meg, a0), scale(m22, A2));  // int rho eta a
+  for (int k : kPositionVariables) {
+    const Vec3<T>& e = d.dr0[k];
+    L.generalized[k] = -(ad::scalar_part(e[0]) * F[0] + ad::scalar_part(e[1]) * F[1] + ad::scalar_part(e[2]) * F[2]);
   }
+  for (int k : kTriadVariables) L.generalized[k] = -(dot(G, d.dt2[k]) + m11 * dot(A3, d.dt3[k]));
   // The tension's share (Eq. 53): m x along e_x through u.
   L.generalized[kU] -= m * s.tension_x;
 
   // Resultants: f = -int rho a, moment about the hub centre -int rho r x a.
   const Vec3<T> r0 = value(d.r0), t2 = value(d.t2), t3 = value(d.t3);
-  L.force = scale(-1.0, add(scale(m, a0), scale(meg, A2)));
+  L.force = scale(-1.0, F);
   Vec3<T> mom = add(scale(m, cross(r0, a0)), scale(meg, add(cross(r0, A2), cross(t2, a0))));
   mom = add(mom, add(scale(m22, cross(t2, A2)), scale(m11, cross(t3, A3))));
   L.moment = scale(-1.0, mom);
