@@ -23,7 +23,6 @@
 #include "ad/gradient.hpp"
 #include "ad/scalar_part.hpp"
 #include "ad/time_jet.hpp"
-#include "structure/coordinate_transformation.hpp"
 
 namespace imra::inertia {
 
@@ -128,18 +127,27 @@ SectionGeometry section_geometry(const DeformedSection<T>& d) {
   return g;
 }
 
-// The triad rows of [S](u'(v', w'), v', w', theta) in H, for any scalar S.
+// The triad rows of [S](u'(v', w'), v', w', theta) in H, for any scalar S. On the inextensional
+// blade the tangent (1 + u', v', w') is a unit vector, and [S] (doc/theory/inertia-operator.md,
+// "The triad in closed form") reduces to
+//   t1 = (a, v', w'),  t2 = cos theta m + sin theta n,  t3 = cos theta n - sin theta m,
+//   a = sqrt(1 - v'^2 - w'^2),  L1 = sqrt(1 - w'^2),  m = (-v', a, 0) / L1,  n = (-w' a, -w' v', L1^2) / L1
+// in the blade triad: few operations for the wide scalars of the derivatives.
 template <typename S>
 std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S& wx, const S& theta) {
+  using std::cos;
+  using std::sin;
   using std::sqrt;
-  structure::AxisKinematics<S> k;
-  k.u_x = sqrt(S(1.0) - vx * vx - wx * wx) - S(1.0);
-  k.v_x = vx;
-  k.w_x = wx;
-  k.phi = theta;
-  const structure::Matrix3<S> m = structure::coordinate_transformation(k);
+  const S a = sqrt(S(1.0) - vx * vx - wx * wx);
+  const S L1 = sqrt(S(1.0) - wx * wx);
+  const S inv = S(1.0) / L1;
+  const S m0 = -(vx * inv), m1 = a * inv;  // m2 = 0
+  const S n0 = -(wx * m1), n1 = wx * m0;   // n2 = L1
+  const S ct = cos(theta), st = sin(theta);
   std::array<Vec3<S>, 3> t;
-  for (int i = 0; i < 3; ++i) t[i] = f.to_hub(m(i, 0), m(i, 1), m(i, 2));
+  t[0] = f.to_hub(a, vx, wx);
+  t[1] = f.to_hub(ct * m0 + st * n0, ct * m1 + st * n1, st * L1);
+  t[2] = f.to_hub(ct * n0 - st * m0, ct * n1 - st * m1, ct * L1);
   return t;
 }
 

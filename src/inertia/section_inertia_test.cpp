@@ -11,6 +11,7 @@
 
 #include "ad/time_jet.hpp"
 #include "fem/gauss_quadrature.hpp"
+#include "structure/coordinate_transformation.hpp"
 
 namespace imra::inertia {
 namespace {
@@ -28,6 +29,23 @@ double along(const SectionLoads<double>& L, const std::array<double, kLocalVaria
   double s = 0.0;
   for (int k = 0; k < kLocalVariables; ++k) s += L.generalized[k] * dz_dq[k];
   return s;
+}
+
+TEST(SectionInertia, ClosedFormTriadIsTheStructuralTransformation) {
+  // deformed_triad's closed form against the Euler-angle transformation [S] of the structural
+  // operator (u' = sqrt(1 - v'^2 - w'^2) - 1), rows mapped through the preconed blade triad.
+  const BladeFrame f(0.05, 0.04);
+  for (int i = 0; i < 40; ++i) {
+    const double vx = 0.3 * std::sin(1.3 * i), wx = -0.25 * std::cos(0.7 * i + 0.2), th = 2.0 * std::sin(0.37 * i + 1.0);
+    const auto t = deformed_triad<double>(f, vx, wx, th);
+    structure::AxisKinematics<double> k;
+    k.u_x = std::sqrt(1.0 - vx * vx - wx * wx) - 1.0, k.v_x = vx, k.w_x = wx, k.phi = th;
+    const structure::Matrix3<double> S = structure::coordinate_transformation(k);
+    for (int r = 0; r < 3; ++r) {
+      const Vec3<double> e = f.to_hub(S(r, 0), S(r, 1), S(r, 2));
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(t[r][c], e[c], 2e-15) << "row " << r << " point " << i;
+    }
+  }
 }
 
 TEST(SectionInertia, RotatingRodCarriesItsCentrifugalForce) {
