@@ -82,10 +82,11 @@ struct BladeFrame {
         ex{std::cos(precone), 0.0, std::sin(precone)},
         ey{0.0, 1.0, 0.0},
         ez{-std::sin(precone), 0.0, std::cos(precone)} {}
-  // Components in the blade triad -> H.
+  // Components in the blade triad -> H. The precone turns about y, so e_y = (0, 1, 0) and e_x,
+  // e_z have no y component: a e_x + b e_y + c e_z = (a ex0 + c ez0, b, a ex2 + c ez2).
   template <typename S>
   Vec3<S> to_hub(const S& a, const S& b, const S& c) const {
-    return {a * ex[0] + b * ey[0] + c * ez[0], a * ex[1] + b * ey[1] + c * ez[1], a * ex[2] + b * ey[2] + c * ez[2]};
+    return {a * ex[0] + c * ez[0], b, a * ex[2] + c * ez[2]};
   }
 };
 

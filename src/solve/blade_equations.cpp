@@ -231,8 +231,9 @@ void BladeEquations::local_state(const LoadPoint& p, const double* y, const doub
 // time jets of the scalar S (double, or ad::Gradient over the local directions). With `accel`,
 // also their derivatives with respect to the six local accelerations z'' in closed form
 // (accel(r, l) = d out[r] / dz''_l; the loads are linear in z'').
+// (flatten: the small vector and AD helpers inlined into the pass, doc/benchmarks.md, "Session 6")
 template <typename S>
-void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
+__attribute__((flatten)) void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
                                  double psi, const FlightState& f, S* out, AccelerationJacobian* accel) const {
   using J = ad::TimeJet<S>;
   const J psi_j = ad::time_jet<S>(S(psi), S(1.0), S(0.0));
@@ -340,7 +341,7 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
     //   du = -Gy.dy,  du' = -Gy'.dy - Gy.dy',  du'' = -Gy''.dy - 2 Gy'.dy' - Gy.dy''.
     for (int B = first; B < 3; ++B) {
       auto col = dL.middleCols((B - first) * n, n);
-      col.noalias() = D.template middleCols<5>(6 * (B - first)) * p.fields;
+      col.noalias() = D.template middleCols<5>(6 * (B - first)).lazyProduct(p.fields);
       for (int b = B; b < 3; ++b) {
         const Eigen::VectorXd& g = b == B ? s.Gy : b - B == 2 ? s.Gydd : s.Gyd;
         const double c = (b == 2 && B == 1) ? -2.0 : -1.0;
@@ -351,7 +352,7 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
     // extra term -g_u G in the y block.
     const double w = p.weight;
     Q.noalias() += w * (p.fields.transpose() * L.head<5>() - L[inertia::kU] * s.Gy);
-    dQ.noalias() += w * (p.fields.transpose() * dL.topRows(5) - s.Gy * dL.row(inertia::kU));
+    dQ.noalias() += w * (p.fields.transpose().lazyProduct(dL.topRows(5)) - s.Gy * dL.row(inertia::kU));
     if (first == 0) dQ.leftCols(n).noalias() -= (w * L[inertia::kU]) * p.foreshortening;
     for (int i = 0; i < 6; ++i) hub[i] += w * L[6 + i];
     if (dH) dH->noalias() += w * dL.bottomRows(6);
