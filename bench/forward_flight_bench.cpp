@@ -332,7 +332,7 @@ void bm_stability_point(benchmark::State& state, Path p) {
   const model::AnalysisCase ac = stability_case(p);
   const fem::ModalSolution modes = fem::rotating_modes(ac.rotor, kElements, 0.0);
   const std::vector<int> basis = fem::select_modal_basis(modes, {});
-  double trim_iterations = 0, ql_iterations = 0, corrections = 0;
+  double trim_iterations = 0, ql_iterations = 0, corrections = 0, ql_total = 0;
   for (auto _ : state) {
     solve::ForwardFlightResults res = solve::solve_forward_flight(ac, ac.rotor, modes, basis);
     if (res.points.size() != 1 || !res.points.front().ok() || !res.points.front().stability) {
@@ -345,12 +345,14 @@ void bm_stability_point(benchmark::State& state, Path p) {
     trim_iterations = static_cast<double>(fp.trim.history.size());
     ql_iterations = static_cast<double>(fp.response.history.size());
     corrections = static_cast<double>(fp.corrections.size());
+    ql_total = static_cast<double>(fp.timing.response_iterations);
     benchmark::DoNotOptimize(res.points.data());
     benchmark::ClobberMemory();
   }
   state.counters["trim_iters"] = trim_iterations;
   state.counters["ql_iters_last"] = ql_iterations;  // of the last response solve
   state.counters["ql_solves"] = corrections;        // response solves (1 + trim corrections)
+  state.counters["ql_iters"] = ql_total;            // QL iterations of all the solves (chord and Newton)
 }
 
 // --- registration ----------------------------------------------------------------

@@ -163,10 +163,11 @@ bool carries_no_derivatives(const ad::Gradient<N>* x, int m) {
 
 // The triad depends on three local numbers only, c = (v', w', theta_G + phi). For a scalar T
 // that carries derivatives (ad::Gradient over the local variables), the triad and its time
-// derivatives are therefore evaluated in doubles with their partial derivatives in (c, c', c'')
-// (nine numbers), and the virtual displacements dt/dc_k with theirs in c, and T's derivatives
-// follow by the chain rule (ad::compose): far cheaper than pushing the wide scalar through the
-// square roots, sines and 3 x 3 products (doc/theory/inertia-operator.md, "Derivatives").
+// derivatives are therefore evaluated in doubles with their partial derivatives in (c, c') (six
+// numbers; nine with c'' when it carries derivatives), and the virtual displacements dt/dc_k with
+// theirs in c, and T's derivatives follow by the chain rule (ad::compose): far cheaper than pushing
+// the wide scalar through the square roots, sines and products (doc/theory/inertia-operator.md,
+// "Derivatives of the triad by the chain rule").
 // x: radial station of the undeformed elastic axis (from the rotation axis);
 // z: the local variables as TimeJets; theta_G: pitch + built-in twist (TimeJet).
 template <typename T>

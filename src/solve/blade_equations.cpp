@@ -15,8 +15,6 @@
 namespace imra::solve {
 
 namespace {
-constexpr int kLoadGaussPoints = 6;
-
 // The stations where the integrands have kinks: element ends, property stations,
 // the tip-loss radius.
 std::vector<double> load_cuts(const model::RotorModel& r, const fem::BladeMesh& mesh, double tip_loss) {
@@ -139,7 +137,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
   // G(x) = int_root^x (Phi_v'^T Phi_v' + Phi_w'^T Phi_w') accumulated exactly (the
   // slopes are quadratic on an element, 3 Gauss points integrate their products).
   const std::vector<double> cuts = load_cuts(rotor, mesh_, aero.tip_loss);
-  const fem::QuadratureRule& q = fem::gauss_legendre(kLoadGaussPoints);
+  const fem::QuadratureRule& q = fem::gauss_legendre(aero.load_gauss_points);
   const fem::QuadratureRule& q3 = fem::gauss_legendre(3);
   auto slope_products = [&](double a, double b) {
     Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n_, n_);

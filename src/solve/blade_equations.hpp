@@ -91,6 +91,9 @@ struct AeroOptions {
   bool reverse_flow = true;                    // false: normal-flow lift over the reversed region
   bool radial_drag = false;                    // spanwise component of the profile drag
   bool aerodynamics = true;                    // false: in vacuum (checks)
+  // Gauss points per load interval of the inertia and aerodynamic loads (doc/theory/blade-equations.md,
+  // "Load quadrature": the study behind the default).
+  int load_gauss_points = 6;
 };
 
 class BladeEquations {
