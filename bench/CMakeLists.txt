@@ -35,5 +35,10 @@ add_executable(imra_bench_threads EXCLUDE_FROM_ALL threads_bench.cpp)
 target_link_libraries(imra_bench_threads PRIVATE imra_app benchmark::benchmark)
 target_compile_definitions(imra_bench_threads PRIVATE IMRA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# Not a benchmark: the load-quadrature study (doc/theory/blade-equations.md, "Load quadrature").
+add_executable(imra_load_quadrature_study EXCLUDE_FROM_ALL load_quadrature_study.cpp)
+target_link_libraries(imra_load_quadrature_study PRIVATE imra_core)
+list(APPEND IMRA_BENCHMARKS imra_load_quadrature_study)
+
 add_custom_target(benchmarks DEPENDS ${IMRA_BENCHMARKS}
                   COMMENT "Benchmarks built in ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
