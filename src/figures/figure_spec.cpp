@@ -14,6 +14,7 @@
 #include "deck/shear_table.hpp"
 #include "figures/box_section.hpp"
 #include "figures/damping_sweep.hpp"
+#include "figures/dynamic_stall_loop.hpp"
 #include "figures/fan_diagram.hpp"
 #include "figures/mode_shapes.hpp"
 #include "figures/root_locus.hpp"
@@ -24,6 +25,7 @@
 #include "imra_config.hpp"
 #include "report/results_json.hpp"
 #include "structure/stress_strain_law.hpp"
+#include "validation/reference_table.hpp"
 
 namespace imra::figures {
 
@@ -112,7 +114,9 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   const Need needs[] = {{"RESULTS", needs_results(kind), needs_results(kind)},
                         {"VALCASE", kind == Kind::Valid, kind == Kind::Valid},
                         {"REFLAB", false, kind == Kind::Valid},
+                        {"REFPTS", false, kind == Kind::Damping},
                         {"SHEAR", kind == Kind::Stress, kind == Kind::Stress},
+                        {"STALLPT", kind == Kind::Stall, kind == Kind::Stall},
                         {"BOXSEC", kind == Kind::Section, kind == Kind::Section}};
   for (const Need& n : needs) {
     const Card* c = d.first(n.card);
@@ -204,6 +208,48 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
     results_labels.push_back(unquote(rc->text("LABEL")));
   }
 
+  // Published points of a DAMPING figure: every REFPTS card's (X, table value of ID) pairs.
+  for (const Card* rc : d.all("REFPTS")) {
+    if (kind != Kind::Damping) break;
+    const std::string& name = rc->text("TABLE");
+    const fs::path p = resolve(*rc, name);
+    if (p.extension() != ".csv") {
+      field_error(diag, *rc, "TABLE", " = '" + name + "' must name a reference table (.csv)");
+      continue;
+    }
+    if (std::string why = unreadable(p); !why.empty()) {
+      field_error(diag, *rc, "TABLE",
+                  ": cannot read reference table '" + name + "' (" + shown(fs::absolute(p)) + "): " + why);
+      continue;
+    }
+    validation::ReferenceTable table;
+    try {
+      table = validation::read_reference_table(p.parent_path().string(), p.stem().string());
+    } catch (const std::exception& e) {
+      field_error(diag, *rc, "TABLE", ": " + std::string(e.what()));
+      continue;
+    }
+    ReferencePoints pts;
+    pts.label = rc->has("LABEL") ? unquote(rc->text("LABEL")) : "reference: " + escape_markup(table.title);
+    for (int i = 1; i <= 6; ++i) {
+      const std::string xf = "X" + std::to_string(i), idf = "ID" + std::to_string(i);
+      if (rc->has(xf) != rc->has(idf)) {
+        field_error(diag, *rc, rc->has(xf) ? idf.c_str() : xf.c_str(),
+                    " is missing: point " + std::to_string(i) + " needs both " + xf + " and " + idf);
+        continue;
+      }
+      if (!rc->has(xf)) continue;
+      const auto it = table.values.find(rc->text(idf));
+      if (it == table.values.end()) {
+        field_error(diag, *rc, idf.c_str(), " = '" + rc->text(idf) + "' is not a row of '" + shown(p) + "'");
+        continue;
+      }
+      pts.x.push_back(rc->real(xf));
+      pts.y.push_back(it->second.value);
+    }
+    o.reference_points.push_back(std::move(pts));
+  }
+
   ValidationOverlayData vdata;
   std::string case_dir_shown;
   if (const Card* vc = d.first("VALCASE"); vc && kind == Kind::Valid) {
@@ -232,6 +278,35 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
         field_error(diag, *vc, m.rfind("reference table", 0) == 0 ? "REFDIR" : "CASE", ": " + m);
       }
     }
+  }
+
+  StallLoopData stall;
+  std::string stall_shown, stall_sha;
+  if (const Card* sc = d.first("STALLPT"); sc && kind == Kind::Stall) {
+    const fs::path p = resolve(*sc, sc->text("TABLE"));
+    stall_shown = shown(p);
+    if (std::string why = unreadable(p); !why.empty()) {
+      field_error(diag, *sc, "TABLE",
+                  ": cannot read C81 table '" + sc->text("TABLE") + "' (" + shown(fs::absolute(p)) + "): " + why);
+    } else {
+      try {
+        stall.table = aero::AirfoilTable::read_c81(p.string());
+        std::string bytes;
+        if (read_bytes(p, bytes)) stall_sha = deck::sha256_hex(bytes);
+      } catch (const std::exception& e) {
+        field_error(diag, *sc, "TABLE", ": " + std::string(e.what()));
+      }
+    }
+    stall.table_name = p.filename().string();
+    stall.mach = sc->real("MACH");
+    stall.mean_deg = sc->real("MEAN");
+    stall.amplitude_deg = sc->real("AMP");
+    stall.k = sc->real("K");
+    stall.parameters.Tp = sc->real("TP");
+    stall.parameters.Tf = sc->real("TF");
+    stall.parameters.Tv = sc->real("TV");
+    stall.parameters.Tvl = sc->real("TVL");
+    stall.parameters.cn1 = sc->real("CN1");
   }
 
   ShearLawData sdata;
@@ -330,6 +405,11 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
         break;
       case Kind::HubLoads:
         job.figure = hub_loads_figure(results, o, results_name);
+        break;
+      case Kind::Stall:
+        job.figure = dynamic_stall_loop(stall, o);
+        prov.extra.emplace_back("data-file", stall_shown);
+        prov.extra.emplace_back("data-sha256", stall_sha);
         break;
     }
     job.metadata = png_metadata(prov, kind, job.figure.title);
