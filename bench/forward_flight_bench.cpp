@@ -43,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmark_blade.hpp"
 #include "fem/rotating_modes.hpp"
 #include "model/analysis_case.hpp"
 #include "model/forward_flight.hpp"
@@ -65,8 +66,6 @@ using namespace imra;
 constexpr int kElements = 10;
 constexpr int kAzimuths = 72;
 constexpr double kAdvanceRatio = 0.3;
-constexpr double kLock = 5.5;
-constexpr double kChord = 0.055;
 // The azimuth of the single-azimuth benchmarks: sample 9 of 72 (psi = 45 deg).
 constexpr int kSample = 9;
 constexpr double kStabilityTolerance = 1e-11;  // FLOQUET default (model::StabilitySpec)
@@ -105,21 +104,8 @@ model::StructuralOptions options_for(Path p) {
   return o;
 }
 
-model::RotorModel rotor() {
-  model::RotorModel r = model::baseline_rotor();
-  r.air_density = kLock / 3.0 / (2 * M_PI * kChord);
-  return r;
-}
-
-model::TrimSpec trim_spec() {
-  model::TrimSpec t;
-  t.kind = model::TrimKind::Propulsive;
-  t.inflow = model::InflowModel::Uniform;
-  t.weight_coefficient = 0.005;
-  t.flat_plate = 0.01;
-  t.h_cg = 0.2;
-  return t;
-}
+model::RotorModel rotor() { return bench::benchmark_rotor(); }
+model::TrimSpec trim_spec() { return bench::benchmark_trim(); }
 
 // The linear periodic system of one quasilinearization iteration about the
 // response r, as quasilinearization() builds it (src/solve/quasilinearization.cpp):

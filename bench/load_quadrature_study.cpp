@@ -8,27 +8,21 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include "benchmark_blade.hpp"
 #include "fem/rotating_modes.hpp"
-#include "model/uniform_rotor.hpp"
 #include "solve/blade_equations.hpp"
 #include "solve/harmonic_balance_trim.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
 using namespace imra;
 int main(int argc, char** argv) {
-  model::RotorModel r = model::baseline_rotor();
-  r.air_density = 5.5 / 3.0 / (2 * M_PI * 0.055);
+  const model::RotorModel r = bench::benchmark_rotor();
   const fem::ModalSolution modes = fem::rotating_modes(r, 10, 0.0);
   const std::vector<int> basis = fem::select_modal_basis(modes, {});
   model::StructuralOptions o;
   o.path = model::StructuralPath::FullyImplicit;
   o.jacobian = model::JacobianMethod::Automatic;
-  model::TrimSpec t;
-  t.kind = model::TrimKind::Propulsive;
-  t.inflow = model::InflowModel::Uniform;
-  t.weight_coefficient = 0.005;
-  t.flat_plate = 0.01;
-  t.h_cg = 0.2;
+  const model::TrimSpec t = bench::benchmark_trim();
   double mu = 0.3;
   for (int a = 1; a < argc; ++a) {
     solve::AeroOptions ao;

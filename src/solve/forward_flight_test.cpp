@@ -267,15 +267,21 @@ TEST(ForwardFlight, WindTunnelTrimZeroesTheFirstHarmonicFlapping) {
   EXPECT_NEAR(rotor_loads(eq, tr.response, tr.flight).force[2], 0.006, 1e-10);
 }
 
+// mu = 0.3 with collective and cyclic pitch and uniform inflow: the quasilinearization tests' flight state.
+FlightState cyclic_flight() {
+  FlightState f;
+  f.controls = {0.15, 0.02, -0.08};
+  f.stream = {0.3, 0.0, 0.02, 0.01, 0.0, 0.0};
+  return f;
+}
+
 TEST(ForwardFlight, ChordIterationsReachTheNewtonResponse) {
   // The trim correction's solves reuse the previous solve's linearizations (chord method): at
   // a second flight state (controls moved as a trim correction moves them) the chord solve must
   // converge on the true residual to the same response as Newton's, and must have used the chord.
   const Blade b = baseline();
   const BladeEquations eq = explicit_equations(b);
-  FlightState f1;
-  f1.controls = {0.15, 0.02, -0.08};
-  f1.stream = {0.3, 0.0, 0.02, 0.01, 0.0, 0.0};
+  const FlightState f1 = cyclic_flight();
   FlightState f2 = f1;
   f2.controls = {0.1505, 0.0196, -0.0803};
   QuasilinearizationOptions o;
@@ -305,9 +311,7 @@ TEST(ForwardFlight, QuasilinearizationConvergesQuadratically) {
   // roughly squares the residual.
   const Blade b = baseline();
   const BladeEquations eq = explicit_equations(b);
-  FlightState f;
-  f.controls = {0.15, 0.02, -0.08};
-  f.stream = {0.3, 0.0, 0.02, 0.01, 0.0, 0.0};
+  const FlightState f = cyclic_flight();
   PeriodicResponse zero;
   zero.psi = uniform_azimuths(48);
   zero.y = Eigen::MatrixXd::Zero(eq.size(), 48), zero.yd = zero.y, zero.ydd = zero.y;
