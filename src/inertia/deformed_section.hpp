@@ -23,7 +23,6 @@
 #include "ad/gradient.hpp"
 #include "ad/scalar_part.hpp"
 #include "ad/time_jet.hpp"
-#include "structure/coordinate_transformation.hpp"
 
 namespace imra::inertia {
 
@@ -83,12 +82,18 @@ struct BladeFrame {
         ex{std::cos(precone), 0.0, std::sin(precone)},
         ey{0.0, 1.0, 0.0},
         ez{-std::sin(precone), 0.0, std::cos(precone)} {}
-  // Components in the blade triad -> H.
+  // Components in the blade triad -> H. The precone turns about y, so e_y = (0, 1, 0) and e_x,
+  // e_z have no y component: a e_x + b e_y + c e_z = (a ex0 + c ez0, b, a ex2 + c ez2).
   template <typename S>
   Vec3<S> to_hub(const S& a, const S& b, const S& c) const {
-    return {a * ex[0] + b * ey[0] + c * ez[0], a * ex[1] + b * ey[1] + c * ez[1], a * ex[2] + b * ey[2] + c * ez[2]};
+    return {a * ex[0] + c * ez[0], b, a * ex[2] + c * ez[2]};
   }
 };
+
+// The local variables that move the elastic-axis point (r0 is linear in them: dr0/dz_k is a
+// constant blade-triad vector, dt/dz_k = 0) and those that turn the triad (dr0/dz_k = 0).
+inline constexpr int kPositionVariables[3] = {kV, kW, kU};
+inline constexpr int kTriadVariables[3] = {kVx, kWx, kPhi};
 
 // The deformed section at one spanwise station: elastic-axis point and triad,
 // each with value, rate and acceleration.
@@ -99,18 +104,51 @@ struct DeformedSection {
   std::array<Vec3<T>, kLocalVariables> dr0{}, dt2{}, dt3{};
 };
 
-// The triad rows of [S](u'(v', w'), v', w', theta) in H, for any scalar S.
+// The plain values of a deformed section's position, triad and virtual displacements (the
+// scalar parts when T carries derivatives): what the loads' derivatives with respect to the
+// accelerations need (section_inertia.hpp, "acceleration Jacobian").
+struct SectionGeometry {
+  Vec3<double> r0{}, t1{}, t2{}, t3{};
+  std::array<Vec3<double>, kLocalVariables> dr0{}, dt2{}, dt3{};
+};
+template <typename T>
+SectionGeometry section_geometry(const DeformedSection<T>& d) {
+  SectionGeometry g;
+  for (int i = 0; i < 3; ++i) {
+    g.r0[i] = ad::scalar_part(value(d.r0[i]));
+    g.t1[i] = ad::scalar_part(value(d.t1[i]));
+    g.t2[i] = ad::scalar_part(value(d.t2[i]));
+    g.t3[i] = ad::scalar_part(value(d.t3[i]));
+    for (int k = 0; k < kLocalVariables; ++k) {
+      g.dr0[k][i] = ad::scalar_part(d.dr0[k][i]);
+      g.dt2[k][i] = ad::scalar_part(d.dt2[k][i]);
+      g.dt3[k][i] = ad::scalar_part(d.dt3[k][i]);
+    }
+  }
+  return g;
+}
+
+// The triad rows of [S](u'(v', w'), v', w', theta) in H, for any scalar S. On the inextensional
+// blade the tangent (1 + u', v', w') is a unit vector, and [S] (doc/theory/inertia-operator.md,
+// "The triad in closed form") reduces to
+//   t1 = (a, v', w'),  t2 = cos theta m + sin theta n,  t3 = cos theta n - sin theta m,
+//   a = sqrt(1 - v'^2 - w'^2),  L1 = sqrt(1 - w'^2),  m = (-v', a, 0) / L1,  n = (-w' a, -w' v', L1^2) / L1
+// in the blade triad: few operations for the wide scalars of the derivatives.
 template <typename S>
 std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S& wx, const S& theta) {
+  using std::cos;
+  using std::sin;
   using std::sqrt;
-  structure::AxisKinematics<S> k;
-  k.u_x = sqrt(S(1.0) - vx * vx - wx * wx) - S(1.0);
-  k.v_x = vx;
-  k.w_x = wx;
-  k.phi = theta;
-  const structure::Matrix3<S> m = structure::coordinate_transformation(k);
+  const S a = sqrt(S(1.0) - vx * vx - wx * wx);
+  const S L1 = sqrt(S(1.0) - wx * wx);
+  const S inv = S(1.0) / L1;
+  const S m0 = -(vx * inv), m1 = a * inv;  // m2 = 0
+  const S n0 = -(wx * m1), n1 = wx * m0;   // n2 = L1
+  const S ct = cos(theta), st = sin(theta);
   std::array<Vec3<S>, 3> t;
-  for (int i = 0; i < 3; ++i) t[i] = f.to_hub(m(i, 0), m(i, 1), m(i, 2));
+  t[0] = f.to_hub(a, vx, wx);
+  t[1] = f.to_hub(ct * m0 + st * n0, ct * m1 + st * n1, st * L1);
+  t[2] = f.to_hub(ct * n0 - st * m0, ct * n1 - st * m1, ct * L1);
   return t;
 }
 
@@ -125,10 +163,11 @@ bool carries_no_derivatives(const ad::Gradient<N>* x, int m) {
 
 // The triad depends on three local numbers only, c = (v', w', theta_G + phi). For a scalar T
 // that carries derivatives (ad::Gradient over the local variables), the triad and its time
-// derivatives are therefore evaluated in doubles with their partial derivatives in (c, c', c'')
-// (nine numbers), and the virtual displacements dt/dc_k with theirs in c, and T's derivatives
-// follow by the chain rule (ad::compose): far cheaper than pushing the wide scalar through the
-// square roots, sines and 3 x 3 products (doc/theory/inertia-operator.md, "Derivatives").
+// derivatives are therefore evaluated in doubles with their partial derivatives in (c, c') (six
+// numbers; nine with c'' when it carries derivatives), and the virtual displacements dt/dc_k with
+// theirs in c, and T's derivatives follow by the chain rule (ad::compose): far cheaper than pushing
+// the wide scalar through the square roots, sines and products (doc/theory/inertia-operator.md,
+// "Derivatives of the triad by the chain rule").
 // x: radial station of the undeformed elastic axis (from the rotation axis);
 // z: the local variables as TimeJets; theta_G: pitch + built-in twist (TimeJet).
 template <typename T>
@@ -167,44 +206,26 @@ DeformedSection<T> deformed_section(const BladeFrame& f, double x, const std::ar
     // c, c', c'' as T, and the triad in doubles with its partials in them.
     const T c[9] = {value(z[kVx]), value(z[kWx]), value(th), rate(z[kVx]), rate(z[kWx]), rate(th),
                     acceleration(z[kVx]), acceleration(z[kWx]), acceleration(th)};
-    if (carries_no_derivatives(c, 6)) {
-      // Only c'' carries derivatives (the mass matrix, d/dy''): the triad and its rate do not
-      // depend on it, its acceleration linearly (t'' = ... + dt/dc_k c_k''), and the virtual
-      // displacements not at all: differentiate in the three c'' only.
-      using G3 = ad::Gradient<3>;
-      using J3 = TimeJet<G3>;
-      J3 cj[3];
+    // With derivatives in c'' too (nine directions) or, when c'' carries none (the AD pass of a
+    // linearization over z and z' only, the acceleration Jacobian being in closed form), in
+    // (c, c') alone: t'' = t_kl c_k' c_l' + t_k c_k'' with c'' a plain number.
+    const auto triad_by_chain_rule = [&](auto directions) {
+      constexpr int M = decltype(directions)::value;
+      using GM = ad::Gradient<M>;
+      using JM = TimeJet<GM>;
+      JM cj[3];
       for (int k = 0; k < 3; ++k)
-        cj[k] = ad::time_jet<G3>(G3(ad::scalar_part(c[k])), G3(ad::scalar_part(c[3 + k])),
-                                 G3::variable(ad::scalar_part(c[6 + k]), k));
-      const auto t = deformed_triad<J3>(f, cj[0], cj[1], cj[2]);
+        cj[k] = ad::time_jet<GM>(GM::variable(ad::scalar_part(c[k]), k), GM::variable(ad::scalar_part(c[3 + k]), 3 + k),
+                                 M == 9 ? GM::variable(ad::scalar_part(c[6 + k]), (6 + k) % M) : GM(ad::scalar_part(c[6 + k])));
+      const auto t = deformed_triad<JM>(f, cj[0], cj[1], cj[2]);
       Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
       for (int i = 0; i < 3; ++i)
         for (int j = 0; j < 3; ++j)
-          (*out[i])[j] = ad::time_jet<T>(T(value(t[i][j]).a), T(rate(t[i][j]).a),
-                                         ad::compose(acceleration(t[i][j]), c + 6));
-      using D = ad::Dual<double, 3>;
-      const auto td = deformed_triad<D>(f, D::variable(ad::scalar_part(c[0]), 0), D::variable(ad::scalar_part(c[1]), 1),
-                                        D::variable(ad::scalar_part(c[2]), 2));
-      for (int k = 0; k < 3; ++k)
-        for (int i = 0; i < 3; ++i) {
-          s.dt2[slot[k]][i] = T(td[1][i].v[k]);
-          s.dt3[slot[k]][i] = T(td[2][i].v[k]);
-        }
-      return s;
-    }
-    using G9 = ad::Gradient<9>;
-    using J9 = TimeJet<G9>;
-    J9 cj[3];
-    for (int k = 0; k < 3; ++k)
-      cj[k] = ad::time_jet<G9>(G9::variable(ad::scalar_part(c[k]), k), G9::variable(ad::scalar_part(c[3 + k]), 3 + k),
-                               G9::variable(ad::scalar_part(c[6 + k]), 6 + k));
-    const auto t = deformed_triad<J9>(f, cj[0], cj[1], cj[2]);
-    Vec3<J>* out[3] = {&s.t1, &s.t2, &s.t3};
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        (*out[i])[j] = ad::time_jet<T>(ad::compose(value(t[i][j]), c), ad::compose(rate(t[i][j]), c),
-                                       ad::compose(acceleration(t[i][j]), c));
+          (*out[i])[j] = ad::time_jet<T>(ad::compose(value(t[i][j]), c), ad::compose(rate(t[i][j]), c),
+                                         ad::compose(acceleration(t[i][j]), c));
+    };
+    if (carries_no_derivatives(c + 6, 3)) triad_by_chain_rule(std::integral_constant<int, 6>{});
+    else triad_by_chain_rule(std::integral_constant<int, 9>{});
     using G3 = ad::Gradient<3>;
     using D = ad::Dual<G3, 3>;
     D cd[3];

@@ -18,6 +18,7 @@
 // are in the acceleration.
 #include <array>
 
+#include "ad/scalar_part.hpp"
 #include "inertia/deformed_section.hpp"
 
 namespace imra::inertia {
@@ -37,6 +38,14 @@ struct SectionLoads {
   Vec3<T> moment{};                              // resultant moment about the hub centre (H)
 };
 
+// The derivatives of a section's loads with respect to the accelerations z''_l of the local
+// variables (per unit length): the loads are linear in z'', so these depend on (z, z') only.
+// generalized[k][l] = d(dW/dz_k)/dz''_l, force[l] and moment[l] = d(resultants)/dz''_l.
+struct AccelerationJacobian {
+  std::array<std::array<double, kLocalVariables>, kLocalVariables> generalized{};
+  std::array<Vec3<double>, kLocalVariables> force{}, moment{};
+};
+
 template <typename T>
 Vec3<T> inertial_acceleration(const Vec3<TimeJet<T>>& r) {
   const Vec3<T> p = value(r), v = rate(r), a = acceleration(r);
@@ -51,21 +60,47 @@ SectionLoads<T> section_inertia_loads(const SectionInertia& s, const DeformedSec
   const Vec3<T> A3 = inertial_acceleration(d.t3);
   const double m = s.mass, meg = s.mass * s.eg, m22 = s.mass * s.km2_sq, m11 = s.mass * s.km1_sq;
   SectionLoads<T> L;
-  for (int k = 0; k < kLocalVariables; ++k) {
-    T w = m * dot(a0, d.dr0[k]) + meg * (dot(a0, d.dt2[k]) + dot(A2, d.dr0[k])) + m22 * dot(A2, d.dt2[k]) +
-          m11 * dot(A3, d.dt3[k]);
-    L.generalized[k] = -w;
+  // dW/dz_k = -[m a0.dr0_k + m e_g (a0.dt2_k + A2.dr0_k) + m km2^2 A2.dt2_k + m km1^2 A3.dt3_k],
+  // grouped by the structure of the virtual displacements (kPositionVariables: dt = 0 and dr0 a
+  // constant; kTriadVariables: dr0 = 0).
+  const Vec3<T> F = add(scale(m, a0), scale(meg, A2));    // int rho a
+  const Vec3<T> G = add(scale(meg, a0), scale(m22, A2));  // int rho eta a
+  for (int k : kPositionVariables) {
+    const Vec3<T>& e = d.dr0[k];
+    L.generalized[k] = -(ad::scalar_part(e[0]) * F[0] + ad::scalar_part(e[1]) * F[1] + ad::scalar_part(e[2]) * F[2]);
   }
+  for (int k : kTriadVariables) L.generalized[k] = -(dot(G, d.dt2[k]) + m11 * dot(A3, d.dt3[k]));
   // The tension's share (Eq. 53): m x along e_x through u.
   L.generalized[kU] -= m * s.tension_x;
 
   // Resultants: f = -int rho a, moment about the hub centre -int rho r x a.
   const Vec3<T> r0 = value(d.r0), t2 = value(d.t2), t3 = value(d.t3);
-  L.force = scale(-1.0, add(scale(m, a0), scale(meg, A2)));
+  L.force = scale(-1.0, F);
   Vec3<T> mom = add(scale(m, cross(r0, a0)), scale(meg, add(cross(r0, A2), cross(t2, a0))));
   mom = add(mom, add(scale(m22, cross(t2, A2)), scale(m11, cross(t3, A3))));
   L.moment = scale(-1.0, mom);
   return L;
+}
+
+// The inertia loads' acceleration Jacobian in closed form (doc/theory/inertia-operator.md,
+// "The acceleration Jacobian"): r0'' = sum_l dr0_l z''_l + ..., ti'' = sum_l dti_l z''_l + ...
+// (the rest independent of z''), so da0/dz''_l = dr0_l and dAi/dz''_l = dti_l, and
+//   d(dW/dz_k)/dz''_l = -[m dr0_k.dr0_l + m e_g (dr0_k.dt2_l + dt2_k.dr0_l) + m km2^2 dt2_k.dt2_l
+//                         + m km1^2 dt3_k.dt3_l]
+// (minus the section's symmetric mass matrix in the local variables); the resultants likewise.
+inline void add_inertia_acceleration_jacobian(const SectionInertia& s, const SectionGeometry& g,
+                                              AccelerationJacobian& J) {
+  const double m = s.mass, meg = s.mass * s.eg, m22 = s.mass * s.km2_sq, m11 = s.mass * s.km1_sq;
+  for (int l = 0; l < kLocalVariables; ++l) {
+    for (int k = 0; k < kLocalVariables; ++k)
+      J.generalized[k][l] -= m * dot(g.dr0[k], g.dr0[l]) + meg * (dot(g.dr0[k], g.dt2[l]) + dot(g.dt2[k], g.dr0[l])) +
+                             m22 * dot(g.dt2[k], g.dt2[l]) + m11 * dot(g.dt3[k], g.dt3[l]);
+    const Vec3<double> f = add(scale(m, g.dr0[l]), scale(meg, g.dt2[l]));
+    Vec3<double> mom = add(scale(m, cross(g.r0, g.dr0[l])), scale(meg, add(cross(g.r0, g.dt2[l]), cross(g.t2, g.dr0[l]))));
+    mom = add(mom, add(scale(m22, cross(g.t2, g.dt2[l])), scale(m11, cross(g.t3, g.dt3[l]))));
+    J.force[l] = sub(J.force[l], f);
+    J.moment[l] = sub(J.moment[l], mom);
+  }
 }
 
 }  // namespace imra::inertia

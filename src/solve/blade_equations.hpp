@@ -100,6 +100,9 @@ struct AeroOptions {
   // The three Pitt–Peters inflow states w = (lambda_0, lambda_1c, lambda_1s) in the extra-state block
   // (perturbations about the flight state's inflow; FlightState::inflow_states gives their equations).
   bool inflow_states = false;
+  // Gauss points per load interval of the inertia and aerodynamic loads (doc/theory/blade-equations.md,
+  // "Load quadrature": the study behind the default).
+  int load_gauss_points = 6;
 };
 
 class BladeEquations {
@@ -176,10 +179,11 @@ class BladeEquations {
     Eigen::VectorXd Gy, Gyd, Gydd;
   };
   static constexpr int kPointOutputs = 12;  // 6 generalized forces, hub force, hub moment
+  using AccelerationJacobian = Eigen::Matrix<double, kPointOutputs, inertia::kLocalVariables>;
   void local_state(const LoadPoint& p, const double* y, const double* yd, const double* ydd, LocalState& s) const;
   template <typename S>
   void point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z, double psi,
-                   const FlightState& f, S* out) const;
+                   const FlightState& f, S* out, AccelerationJacobian* accel) const;
   void generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                          double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub) const;
   template <int Blocks>
