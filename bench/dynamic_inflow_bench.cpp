@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/run_case.hpp"
+#include "baseline_point.hpp"
 #include "solve/dynamic_inflow_point.hpp"
 #include "solve/forward_flight.hpp"
 #include "solve/frequency_tuning.hpp"
@@ -32,11 +33,7 @@ namespace {
 
 using namespace imra;
 
-struct Setup {
-  model::AnalysisCase ac;
-  fem::ModalSolution modes;
-  std::vector<int> basis;
-  solve::FlightPoint point;
+struct Setup : bench::BaselinePoint {
   std::unique_ptr<solve::BladeEquations> eq, eq_states;
   solve::FlightState flight_states;  // the point's flight state with the inflow-state equations
 };
@@ -45,17 +42,7 @@ const Setup& setup() {
   static std::unique_ptr<Setup> s;
   if (s) return *s;
   s = std::make_unique<Setup>();
-  auto loaded = app::load_case(std::string(IMRA_SOURCE_DIR) + "/decks/baseline.deck", std::cerr);
-  if (!loaded) throw std::runtime_error("inflow bench: decks/baseline.deck did not load");
-  s->ac = std::move(loaded->second);
-  if (!solve::tune_frequencies(s->ac.rotor, s->ac.tune, s->ac.n_elements, s->ac.modes.pitch).converged)
-    throw std::runtime_error("inflow bench: TUNE did not converge");
-  s->modes = fem::rotating_modes(s->ac.rotor, s->ac.n_elements, s->ac.modes.pitch);
-  s->basis = fem::select_modal_basis(s->modes, s->ac.modes);
-  s->ac.threads = 1;
-  solve::ForwardFlightResults r = solve::solve_forward_flight(s->ac, s->ac.rotor, s->modes, s->basis);
-  if (r.points.size() != 1 || !r.points.front().ok()) throw std::runtime_error("inflow bench: the point failed");
-  s->point = std::move(r.points.front());
+  bench::solve_baseline_point(*s, "inflow bench");
   solve::AeroOptions ao;
   s->eq = std::make_unique<solve::BladeEquations>(s->ac.rotor, s->modes, s->basis, s->ac.n_elements, s->ac.structure,
                                                   ao);

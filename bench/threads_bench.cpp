@@ -15,6 +15,7 @@
 #include <string>
 
 #include "app/run_case.hpp"
+#include "baseline_point.hpp"
 #include "solve/forward_flight.hpp"
 #include "solve/frequency_tuning.hpp"
 #include "solve/parallel_equations.hpp"
@@ -29,11 +30,7 @@ namespace {
 
 using namespace imra;
 
-struct Setup {
-  model::AnalysisCase ac;
-  fem::ModalSolution modes;
-  std::vector<int> basis;
-  solve::FlightPoint point;  // the converged point (one thread)
+struct Setup : bench::BaselinePoint {
   std::unique_ptr<solve::BladeEquations> eq;
 };
 
@@ -41,17 +38,7 @@ const Setup& setup() {
   static std::unique_ptr<Setup> s;
   if (s) return *s;
   s = std::make_unique<Setup>();
-  auto loaded = app::load_case(std::string(IMRA_SOURCE_DIR) + "/decks/baseline.deck", std::cerr);
-  if (!loaded) throw std::runtime_error("threads bench: decks/baseline.deck did not load");
-  s->ac = std::move(loaded->second);
-  if (!solve::tune_frequencies(s->ac.rotor, s->ac.tune, s->ac.n_elements, s->ac.modes.pitch).converged)
-    throw std::runtime_error("threads bench: TUNE did not converge");
-  s->modes = fem::rotating_modes(s->ac.rotor, s->ac.n_elements, s->ac.modes.pitch);
-  s->basis = fem::select_modal_basis(s->modes, s->ac.modes);
-  s->ac.threads = 1;
-  solve::ForwardFlightResults r = solve::solve_forward_flight(s->ac, s->ac.rotor, s->modes, s->basis);
-  if (r.points.size() != 1 || !r.points.front().ok()) throw std::runtime_error("threads bench: the point failed");
-  s->point = std::move(r.points.front());
+  bench::solve_baseline_point(*s, "threads bench");
   solve::AeroOptions ao;
   s->eq = std::make_unique<solve::BladeEquations>(s->ac.rotor, s->modes, s->basis, s->ac.n_elements, s->ac.structure,
                                                   ao);
