@@ -230,9 +230,16 @@ void BladeEquations::local_state(const LoadPoint& p, const double* y, const doub
 // time jets of the scalar S (double, or ad::Gradient over the local directions). With `accel`,
 // also their derivatives with respect to the six local accelerations z'' in closed form
 // (accel(r, l) = d out[r] / dz''_l; the loads are linear in z'').
-// (flatten: the small vector and AD helpers inlined into the pass, doc/benchmarks.md, "Session 6")
+// (flatten: the small vector and AD helpers inlined into the pass, doc/benchmarks.md, "Session 6";
+// left out of AddressSanitizer builds, where inlining everything into the instrumented pass only
+// multiplies the compile time: the same code, the same numbers)
+#if defined(__SANITIZE_ADDRESS__)
+#define IMRA_FLATTEN
+#else
+#define IMRA_FLATTEN __attribute__((flatten))
+#endif
 template <typename S>
-__attribute__((flatten)) void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
+IMRA_FLATTEN void BladeEquations::point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z,
                                  double psi, const FlightState& f, S* out, AccelerationJacobian* accel) const {
   using J = ad::TimeJet<S>;
   const J psi_j = ad::time_jet<S>(S(psi), S(1.0), S(0.0));
