@@ -13,6 +13,10 @@
 #include "solve/forward_flight.hpp"
 #include "solve/frequency_tuning.hpp"
 
+#ifndef IMRA_SOURCE_DIR
+#error "IMRA_SOURCE_DIR must name the source tree (bench/CMakeLists.txt)"
+#endif
+
 namespace imra::bench {
 
 struct BaselinePoint {

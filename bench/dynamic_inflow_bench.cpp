@@ -20,14 +20,9 @@
 #include "baseline_point.hpp"
 #include "solve/dynamic_inflow_point.hpp"
 #include "solve/forward_flight.hpp"
-#include "solve/frequency_tuning.hpp"
 #include "solve/parallel_equations.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
-
-#ifndef IMRA_SOURCE_DIR
-#error "IMRA_SOURCE_DIR must name the source tree (bench/CMakeLists.txt)"
-#endif
 
 namespace {
 

@@ -17,14 +17,9 @@
 #include "app/run_case.hpp"
 #include "baseline_point.hpp"
 #include "solve/forward_flight.hpp"
-#include "solve/frequency_tuning.hpp"
 #include "solve/parallel_equations.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
-
-#ifndef IMRA_SOURCE_DIR
-#error "IMRA_SOURCE_DIR must name the source tree (bench/CMakeLists.txt)"
-#endif
 
 namespace {
 
