@@ -25,6 +25,7 @@
 #include "aero/inflow.hpp"
 #include "inertia/deformed_section.hpp"
 #include "inertia/section_inertia.hpp"
+#include "inertia/section_tangent.hpp"
 #include "model/rotor_model.hpp"
 
 namespace imra::aero {
@@ -176,6 +177,155 @@ inertia::SectionLoads<T> section_aerodynamic_loads(const SectionAerodynamics& s,
   L.force = add(force, f_nc);
   L.moment = add(add(cross(r_ac, force), cross(r_mid, f_nc)), scale(moment, t1));
   return L;
+}
+
+// The aerodynamic loads of section_aerodynamic_loads in doubles with their derivatives in the twelve
+// local directions (z, z'), written out by the chain rule one direction at a time from the kinematics'
+// tangents (inertia/section_tangent.hpp; doc/theory/blade-equations.md, "The local pass by tangents"):
+// adds the loads to out (the order of inertia::SectionLoads: 6 generalized forces, force, moment) and
+// their derivatives to D[r][dir]. The same formulas as section_aerodynamic_loads, term by term; the
+// nonlinear scalar core (|W|, alpha, the airfoil's coefficients) is differentiated in its own
+// arguments (W2, W3; alpha and the Mach number for the table) and chained.
+inline void add_aerodynamic_loads_and_tangents(const SectionAerodynamics& s, const AirfoilModel& af,
+                                               double air_density, const inertia::SectionKinematics& g,
+                                               const inertia::KinematicsTangent* tangents, const FreeStream& fs,
+                                               double psi, double upwash_deficit, double* out,
+                                               double (*D)[inertia::kTangentDirections]) {
+  using inertia::add;
+  using inertia::cross;
+  using inertia::dot;
+  using inertia::scale;
+  using inertia::spin;
+  using inertia::sub;
+  using V = Vec3<double>;
+  constexpr int N = inertia::kTangentDirections;
+  constexpr double pi = 3.14159265358979323846;
+  const double c = s.chord, eta_ac = s.xa, eta_34 = af.quarter_chord ? s.xa : s.xa - 0.5 * c,
+               eta_mid = s.xa - 0.25 * c;
+  const V &t1 = g.t[0], &t2 = g.t[1], &t3 = g.t[2];
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  // The relative air velocity at chord point eta (relative_air_velocity) and the inflow's partials:
+  // lambda(r) with r = p[0], lambda' = lambda_r r' + lambda_psi, so dlambda'/dr' = lambda_r.
+  struct Velocity {
+    double eta, lam_r, lamd_r;
+    V w, w_rate;
+  };
+  const auto velocity = [&](double eta) {
+    Velocity u;
+    u.eta = eta;
+    const V p = add(g.r0, scale(eta, t2)), v = add(g.r0d, scale(eta, g.td[1])), a = add(g.r0dd, scale(eta, g.tdd[1]));
+    using D1 = ad::Dual<double, 1>;
+    using DD = ad::Dual<D1, 1>;  // outer: time; inner: d/dr
+    DD r1{D1::variable(p[0], 0)}, c1{D1{cp}}, s1{D1{sp}};
+    r1.v[0] = D1(v[0]), c1.v[0] = D1(-sp), s1.v[0] = D1(cp);
+    const DD lambda = fs.inflow.at(r1, c1, s1);
+    u.lam_r = lambda.a.v[0], u.lamd_r = lambda.v[0].v[0];
+    const V air0{fs.mu_x * cp + fs.mu_y * sp, -fs.mu_x * sp + fs.mu_y * cp, -lambda.a.a};
+    const V air1{-fs.mu_x * sp + fs.mu_y * cp, -fs.mu_x * cp - fs.mu_y * sp, -lambda.v[0].a};
+    u.w = sub(air0, add(v, spin(p)));
+    u.w_rate = sub(air1, add(a, spin(v)));
+    return u;
+  };
+  // Its tangent in one direction.
+  const auto velocity_tangent = [&](const Velocity& u, const inertia::KinematicsTangent& d, V& w, V& w_rate) {
+    const V p = add(d.r0, scale(u.eta, d.t[1])), v = add(d.r0d, scale(u.eta, d.td[1])), a = scale(u.eta, d.tdd[1]);
+    const double lam = u.lam_r * p[0], lamd = u.lamd_r * p[0] + u.lam_r * v[0];
+    w = sub(V{0.0, 0.0, -lam}, add(v, spin(p)));
+    w_rate = sub(V{0.0, 0.0, -lamd}, add(a, spin(v)));
+  };
+
+  // Circulatory loads from the 3/4-chord velocity.
+  const Velocity w34 = velocity(eta_34);
+  const double W2 = dot(w34.w, t2), W3 = dot(w34.w, t3);
+  const double W = std::sqrt(W2 * W2 + W3 * W3);
+  const double W3e = upwash_deficit != 0.0 ? W3 + upwash_deficit : W3;
+  const double ax = af.reverse_flow ? -W2 : std::abs(W2);
+  const double alpha = std::atan2(W3e, ax);
+  // The coefficients with their partials in (alpha, Mach).
+  using G2 = ad::Gradient<2>;
+  AirfoilCoefficientsT<G2> k;
+  if (af.table) k = af.table->coefficients(G2::variable(alpha, 0), G2::variable(W * af.tip_mach, 1));
+  else k = linear_coefficients(af.linear, G2::variable(alpha, 0));
+  if (!s.lift) k.cl = G2(0.0);
+  const double cl = k.cl.a, cd = k.cd.a, cm = k.cm.a;
+  const double qw = 0.5 * air_density * c * W;
+  const V fl = add(scale(W3, t2), scale(-W2, t3)), fd = add(scale(W2, t2), scale(W3, t3));
+  V force = scale(qw, add(scale(cl, fl), scale(cd, fd)));
+  const double W1 = af.radial_drag ? dot(w34.w, t1) : 0.0;
+  if (af.radial_drag) force = add(force, scale(qw * cd * W1, t1));
+  double moment = qw * W * c * cm;
+
+  // Non-circulatory loads at mid-chord.
+  const double b = 0.5 * c, mass = pi * air_density * b * b;
+  Velocity wm{};
+  double normal = 0.0, pitch_rate = 0.0, pitch_acc = 0.0, U = 0.0;
+  V om2{}, t2acc{};
+  if (af.noncirculatory) {
+    wm = velocity(eta_mid);
+    const double W3m_rate = dot(wm.w_rate, t3) + dot(wm.w, g.td[2]);
+    om2 = add(g.td[1], spin(t2));
+    t2acc = add(g.tdd[1], spin(g.td[1]));
+    pitch_rate = dot(om2, t3);
+    pitch_acc = dot(t2acc, t3) + dot(om2, g.td[2]);
+    U = -dot(wm.w, t2);
+    normal = mass * W3m_rate;
+    moment += -mass * (U * (0.5 * b) * pitch_rate + (b * b / 8.0) * pitch_acc);
+  }
+  const V on_r0 = add(force, scale(normal, t3));
+  const V on_t2 = add(scale(eta_ac, force), scale(eta_mid * normal + moment, t3));
+  for (int j : inertia::kPositionVariables) out[j] += dot(g.dr0[j], on_r0);
+  for (int j : inertia::kTriadVariables) out[j] += dot(on_t2, g.dt2[j]);
+  const V r_ac = add(g.r0, scale(eta_ac, t2)), r_mid = add(g.r0, scale(eta_mid, t2)), f_nc = scale(normal, t3);
+  const V F = add(force, f_nc), M = add(add(cross(r_ac, force), cross(r_mid, f_nc)), scale(moment, t1));
+  for (int i = 0; i < 3; ++i) out[6 + i] += F[i], out[9 + i] += M[i];
+
+  for (int j = 0; j < N; ++j) {
+    const inertia::KinematicsTangent& d = tangents[j];
+    V w, w_rate;
+    velocity_tangent(w34, d, w, w_rate);
+    const double W2j = dot(w, t2) + dot(w34.w, d.t[1]), W3j = dot(w, t3) + dot(w34.w, d.t[2]);
+    const double Wj = (W2 * W2j + W3 * W3j) / W;
+    const double axj = af.reverse_flow ? -W2j : (W2 < 0.0 ? -W2j : W2j);
+    const double alphaj = (ax * W3j - W3e * axj) / (ax * ax + W3e * W3e);
+    const double Mj = af.tip_mach * Wj;
+    const double clj = k.cl.v[0] * alphaj + k.cl.v[1] * Mj, cdj = k.cd.v[0] * alphaj + k.cd.v[1] * Mj,
+                 cmj = k.cm.v[0] * alphaj + k.cm.v[1] * Mj;
+    const double qwj = 0.5 * air_density * c * Wj;
+    const V flj = add(add(scale(W3j, t2), scale(W3, d.t[1])), add(scale(-W2j, t3), scale(-W2, d.t[2])));
+    const V fdj = add(add(scale(W2j, t2), scale(W2, d.t[1])), add(scale(W3j, t3), scale(W3, d.t[2])));
+    V forcej = add(scale(qwj, add(scale(cl, fl), scale(cd, fd))),
+                   scale(qw, add(add(scale(clj, fl), scale(cl, flj)), add(scale(cdj, fd), scale(cd, fdj)))));
+    if (af.radial_drag) {
+      const double W1j = dot(w, t1) + dot(w34.w, d.t[0]);
+      const double r = qw * cd * W1, rj = qwj * cd * W1 + qw * cdj * W1 + qw * cd * W1j;
+      forcej = add(forcej, add(scale(rj, t1), scale(r, d.t[0])));
+    }
+    double momentj = c * (qwj * W * cm + qw * Wj * cm + qw * W * cmj);
+    double normalj = 0.0;
+    if (af.noncirculatory) {
+      velocity_tangent(wm, d, w, w_rate);
+      const double W3m_ratej =
+          dot(w_rate, t3) + dot(wm.w_rate, d.t[2]) + dot(w, g.td[2]) + dot(wm.w, d.td[2]);
+      const V om2j = add(d.td[1], spin(d.t[1]));
+      const double pitch_ratej = dot(om2j, t3) + dot(om2, d.t[2]);
+      const double pitch_accj = dot(add(d.tdd[1], spin(d.td[1])), t3) + dot(t2acc, d.t[2]) + dot(om2j, g.td[2]) +
+                                dot(om2, d.td[2]);
+      const double Uj = -(dot(w, t2) + dot(wm.w, d.t[1]));
+      normalj = mass * W3m_ratej;
+      momentj += -mass * ((0.5 * b) * (Uj * pitch_rate + U * pitch_ratej) + (b * b / 8.0) * pitch_accj);
+    }
+    const V on_r0j = add(forcej, add(scale(normalj, t3), scale(normal, d.t[2])));
+    const V on_t2j = add(scale(eta_ac, forcej),
+                         add(scale(eta_mid * normalj + momentj, t3), scale(eta_mid * normal + moment, d.t[2])));
+    for (int q : inertia::kPositionVariables) D[q][j] += dot(g.dr0[q], on_r0j);
+    for (int q : inertia::kTriadVariables) D[q][j] += dot(on_t2j, g.dt2[q]) + dot(on_t2, d.dt2[q]);
+    const V r_acj = add(d.r0, scale(eta_ac, d.t[1])), r_midj = add(d.r0, scale(eta_mid, d.t[1]));
+    const V f_ncj = add(scale(normalj, t3), scale(normal, d.t[2]));
+    const V Fj = add(forcej, f_ncj);
+    const V Mj3 = add(add(add(cross(r_acj, force), cross(r_ac, forcej)), add(cross(r_midj, f_nc), cross(r_mid, f_ncj))),
+                      add(scale(momentj, t1), scale(moment, d.t[0])));
+    for (int i = 0; i < 3; ++i) D[6 + i][j] += Fj[i], D[9 + i][j] += Mj3[i];
+  }
 }
 
 // What drives the attached-flow airfoil states of a station (doc/theory/unsteady-airfoil.md, "Coupling

@@ -134,21 +134,34 @@ SectionGeometry section_geometry(const DeformedSection<T>& d) {
 //   t1 = (a, v', w'),  t2 = cos theta m + sin theta n,  t3 = cos theta n - sin theta m,
 //   a = sqrt(1 - v'^2 - w'^2),  L1 = sqrt(1 - w'^2),  m = (-v', a, 0) / L1,  n = (-w' a, -w' v', L1^2) / L1
 // in the blade triad: few operations for the wide scalars of the derivatives.
+// The parts that depend on the slopes (v', w') alone: t1 = (a, v', w'), m = (m0, m1, 0),
+// n = (n0, n1, n2 = L1) in the blade triad (the rotation by theta is the caller's; also used by the
+// tangents of inertia/section_tangent.hpp).
+template <typename S>
+struct TriadParts {
+  S a, m0, m1, n0, n1, n2;
+};
+template <typename S>
+TriadParts<S> triad_parts(const S& vx, const S& wx) {
+  using std::sqrt;
+  TriadParts<S> p;
+  p.a = sqrt(S(1.0) - vx * vx - wx * wx);
+  p.n2 = sqrt(S(1.0) - wx * wx);
+  const S inv = S(1.0) / p.n2;
+  p.m0 = -(vx * inv), p.m1 = p.a * inv;
+  p.n0 = -(wx * p.m1), p.n1 = wx * p.m0;
+  return p;
+}
 template <typename S>
 std::array<Vec3<S>, 3> deformed_triad(const BladeFrame& f, const S& vx, const S& wx, const S& theta) {
   using std::cos;
   using std::sin;
-  using std::sqrt;
-  const S a = sqrt(S(1.0) - vx * vx - wx * wx);
-  const S L1 = sqrt(S(1.0) - wx * wx);
-  const S inv = S(1.0) / L1;
-  const S m0 = -(vx * inv), m1 = a * inv;  // m2 = 0
-  const S n0 = -(wx * m1), n1 = wx * m0;   // n2 = L1
+  const TriadParts<S> p = triad_parts(vx, wx);
   const S ct = cos(theta), st = sin(theta);
   std::array<Vec3<S>, 3> t;
-  t[0] = f.to_hub(a, vx, wx);
-  t[1] = f.to_hub(ct * m0 + st * n0, ct * m1 + st * n1, st * L1);
-  t[2] = f.to_hub(ct * n0 - st * m0, ct * n1 - st * m1, ct * L1);
+  t[0] = f.to_hub(p.a, vx, wx);
+  t[1] = f.to_hub(ct * p.m0 + st * p.n0, ct * p.m1 + st * p.n1, st * p.n2);
+  t[2] = f.to_hub(ct * p.n0 - st * p.m0, ct * p.n1 - st * p.m1, ct * p.n2);
   return t;
 }
 

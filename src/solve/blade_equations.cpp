@@ -11,6 +11,7 @@
 #include "ad/time_jet.hpp"
 #include "fem/gauss_quadrature.hpp"
 #include "inertia/deformed_section.hpp"
+#include "inertia/section_tangent.hpp"
 
 namespace imra::solve {
 
@@ -96,6 +97,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
         "TENSION AXIAL is available for modes and statics only");
   if (n_ == 0) throw std::invalid_argument("the modal basis is empty");
   inflow_states_ = aero.inflow_states;
+  reference_pass_ = aero.reference_local_pass;
   airfoil_.linear = rotor.airfoil;
   airfoil_.table = aero.table;
   airfoil_.tip_mach = aero.tip_mach;
@@ -306,6 +308,43 @@ IMRA_FLATTEN void BladeEquations::point_loads(const LoadPoint& p, const std::arr
   }
 }
 
+// The section loads of one load point (as point_loads) with their derivatives in the twelve local
+// directions (z, z') by the hand-derived chain rule in doubles (inertia/section_tangent.hpp,
+// aero::add_aerodynamic_loads_and_tangents; doc/theory/blade-equations.md, "The local pass by
+// tangents"), and the z'' columns in closed form: D = d out / d(z, z', z'') (12 x 18).
+IMRA_FLATTEN void BladeEquations::point_jacobian(const LoadPoint& p, const LocalState& s, double psi,
+                                                 const FlightState& f, double* out,
+                                                 Eigen::Matrix<double, kPointOutputs, 18>& D) const {
+  const PitchControls& c = f.controls;
+  const double cp = std::cos(psi), sp = std::sin(psi);
+  const double thetaG[3] = {c.theta0 + c.theta1c * cp + c.theta1s * sp + p.twist, -c.theta1c * sp + c.theta1s * cp,
+                            -c.theta1c * cp - c.theta1s * sp};
+  const inertia::SectionKinematics k = inertia::section_kinematics(frame_, p.x, s.z, s.zd, s.zdd, thetaG);
+  inertia::KinematicsTangent tangents[inertia::kTangentDirections];
+  for (int j = 0; j < inertia::kTangentDirections; ++j) inertia::kinematics_tangent(k, j, tangents[j]);
+  double L[kPointOutputs] = {};
+  double J[kPointOutputs][inertia::kTangentDirections] = {};
+  if (f.inertia_loads) inertia::add_inertia_loads_and_tangents(p.inertia, k, tangents, L, J);
+  const bool aero = aerodynamics_ && p.aerodynamic;
+  if (aero) {
+    const double deficit = p.station >= 0 && f.airfoil_deficits.size() ? f.airfoil_deficits[p.station] : 0.0;
+    aero::add_aerodynamic_loads_and_tangents(p.aero, airfoil_, rotor_.air_density, k, tangents, f.stream, psi, deficit, L,
+                                             J);
+  }
+  const inertia::SectionGeometry g = inertia::section_geometry(k);
+  inertia::AccelerationJacobian a;
+  if (f.inertia_loads) inertia::add_inertia_acceleration_jacobian(p.inertia, g, a);
+  if (aero) aero::add_apparent_mass_acceleration_jacobian(p.aero, airfoil_, rotor_.air_density, g, a);
+  for (int r = 0; r < kPointOutputs; ++r) {
+    out[r] = L[r];
+    for (int j = 0; j < inertia::kTangentDirections; ++j) D(r, j) = J[r][j];
+  }
+  for (int l = 0; l < inertia::kLocalVariables; ++l) {
+    for (int q = 0; q < inertia::kLocalVariables; ++q) D(q, 12 + l) = a.generalized[q][l];
+    for (int i = 0; i < 3; ++i) D(6 + i, 12 + l) = a.force[l][i], D(9 + i, 12 + l) = a.moment[l][i];
+  }
+}
+
 // Q = sum_p w_p P_p^T g_p with P_p = [F_p; -(G_p y)^T] (Eq. 47's projection on the modes), and the hub
 // loads sum_p w_p (f_p, m_p).
 void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
@@ -338,7 +377,7 @@ void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::Ve
 // dL/dY = dL/dzeta dzeta/dY with dzeta/dY from the modal fields and the foreshortening
 // (doc/theory/blade-equations.md, "Linearization by local derivatives"). dQ and dH have Blocks n
 // columns.
-template <int Blocks>
+template <int Blocks, bool Reference>
 void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                                        const Eigen::VectorXd& ydd, double psi, const FlightState& f,
                                        Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
@@ -360,6 +399,11 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
   Eigen::Matrix<double, kPointOutputs, 1> L;
   for (const LoadPoint& p : points_) {
     local_state(p, y.data(), yd.data(), ydd.data(), s);
+    if constexpr (Blocks == 3 && !Reference) {
+      double out_d[kPointOutputs];
+      point_jacobian(p, s, psi, f, out_d, D);
+      for (int r = 0; r < kPointOutputs; ++r) L[r] = out_d[r];
+    } else {
     for (int k = 0; k < inertia::kLocalVariables; ++k) {
       if constexpr (kAD > 0) {
         z[k] = ad::time_jet<Grad>(Grad::variable(s.z[k], k), Grad::variable(s.zd[k], 6 + k), Grad(s.zdd[k]));
@@ -377,6 +421,7 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
       }
     }
     D.template rightCols<6>() = Dacc;
+    }
     // dzeta/dY. z_k = F_k Y_B in its own block B (k < 5); the foreshortening rows:
     //   du = -Gy.dy,  du' = -Gy'.dy - Gy.dy',  du'' = -Gy''.dy - 2 Gy'.dy' - Gy.dy''.
     for (int B = first; B < 3; ++B) {
@@ -435,7 +480,8 @@ BladeLinearization BladeEquations::linearize(const Eigen::VectorXd& y, const Eig
   Eigen::MatrixXd dQ(n, dirs), dH(6, dirs);
   double hub[6];
   if (!fd_) {
-    local_derivatives<3>(y, yd, ydd, psi, f, Q, hub, dQ, &dH);
+    if (reference_pass_) local_derivatives<3, true>(y, yd, ydd, psi, f, Q, hub, dQ, &dH);
+    else local_derivatives<3, false>(y, yd, ydd, psi, f, Q, hub, dQ, &dH);
   } else {
     generalized_loads(y, yd, ydd, psi, f, Q, hub);
     Eigen::VectorXd x(dirs);
@@ -473,7 +519,7 @@ Eigen::MatrixXd BladeEquations::mass_matrix(const Eigen::VectorXd& y, const Eige
   Eigen::VectorXd Q(n);
   Eigen::MatrixXd dQ(n, n);
   double hub[6];
-  local_derivatives<1>(y, yd, Eigen::VectorXd::Zero(n), psi, f, Q, hub, dQ, nullptr);
+  local_derivatives<1, false>(y, yd, Eigen::VectorXd::Zero(n), psi, f, Q, hub, dQ, nullptr);
   const Eigen::MatrixXd M = -dQ;
   if (R0) {
     Eigen::VectorXd FS;
@@ -619,7 +665,8 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
       Eigen::VectorXd Qa;
       Eigen::MatrixXd dQa;
       double hub[6];
-      local_derivatives<3>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
+      if (reference_pass_) local_derivatives<3, true>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
+      else local_derivatives<3, false>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
       ha.force = {hub[0], hub[1], hub[2]};
       ha.moment = {hub[3], hub[4], hub[5]};
     } else {

@@ -114,6 +114,10 @@ struct AeroOptions {
   // Gauss points per load interval of the inertia and aerodynamic loads (doc/theory/blade-equations.md,
   // "Load quadrature": the study behind the default).
   int load_gauss_points = 6;
+  // The linearizations' local pass by the session-7 forward AD (one ad::Gradient<12> pass per load point)
+  // instead of the hand-derived chain rule in doubles (doc/theory/blade-equations.md, "The local pass by
+  // tangents"): the reference of the checks, the same numbers to rounding; not a deck card.
+  bool reference_local_pass = false;
 };
 
 class BladeEquations {
@@ -226,7 +230,11 @@ class BladeEquations {
                    const FlightState& f, S* out, AccelerationJacobian* accel) const;
   void generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                          double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub) const;
-  template <int Blocks>
+  // The loads of one point with their derivatives (12 x 18: z, z', z'') by the hand-derived chain rule.
+  void point_jacobian(const LoadPoint& p, const LocalState& s, double psi, const FlightState& f, double* out,
+                      Eigen::Matrix<double, kPointOutputs, 18>& D) const;
+  // Reference: the forward-AD pass (AeroOptions::reference_local_pass) instead of point_jacobian.
+  template <int Blocks, bool Reference>
   void local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                          double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
                          Eigen::MatrixXd* dH) const;
@@ -246,6 +254,7 @@ class BladeEquations {
   aero::AirfoilModel airfoil_;
   bool aerodynamics_ = true;
   bool inflow_states_ = false;
+  bool reference_pass_ = false;
   std::vector<AirfoilStation> stations_;
   aero::IndicialCoefficients indicial_;
   bool fd_ = false;
