@@ -51,6 +51,7 @@ add_library(imra_core
   solve/quasilinearization.cpp
   solve/stability.cpp
   solve/exponent_labels.cpp
+  solve/floquet_modes.cpp
   solve/basis_convergence.cpp
   solve/time_integration.cpp
   solve/forward_flight.cpp

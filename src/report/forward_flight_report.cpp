@@ -59,7 +59,7 @@ void exponents_table(std::ostringstream& o, const solve::StabilityResult& s) {
   }
   o << "  (member: a complex pair's row is its upper member, frequency >= 0, the conjugate has -frequency;"
     << (real_pairs ? "\n   a real pair (frequency locked at k/2 per rev) shows its upper member and, below, the lower;" : "")
-    << "\n   identified as: the row's mode where its share of the eigenvector is >= 50 %, or continued from the"
+    << "\n   identified as: the row's mode where its share of the Floquet mode's energy is >= 50 %, or continued from the"
        "\n   previous sweep point; otherwise mixed, with the two largest shares)\n";
   // Every exponent.
   o << "  all " << s.all.size() << " exponents:\n     #   Re eta (1/rev)   frequency (1/rev)    |Lambda|   damping ratio   "

@@ -60,6 +60,7 @@ std::vector<CharacteristicExponent> constant_system_exponents(const Eigen::Matri
     if (im <= -0.5 * step) im += step;
     c.exponent = {s.real(), im};
     c.eigenvector = es.eigenvectors().col(k);
+    c.exact_frequency = s.imag();
     out.push_back(c);
   }
   sort_least_stable_first(out);

@@ -3,11 +3,10 @@
 // (doc/theory/floquet.md, "Every exponent and its label"):
 //   - both members of each complex pair (the conjugate with the negative frequency)
 //     and every real multiplier;
-//   - the resolved frequency: a complex exponent's against the averaged system
-//     A0 = mean A(psi); a real exponent's is locked at k/2 per rev (Lambda > 0:
-//     an integer, Lambda < 0: a half-integer), the k/2 nearest the A0 frequency of
-//     the mode that dominates it;
-//   - the modal participation (velocities weighted by 1/|eta| at that frequency);
+//   - the modal participation: each mode's share of the energy of the Floquet mode over the
+//     period, harmonic by harmonic (solve/floquet_modes.hpp);
+//   - the resolved frequency: Im eta + h at the harmonic h where the dominant mode moves most
+//     (a real exponent's is locked at k/2 per rev: Lambda > 0 an integer, Lambda < 0 a half-integer);
 //   - a label only where the participation supports it (share of its mode >= 1/2),
 //     otherwise "mixed" with the two largest shares.
 #include <complex>
@@ -26,13 +25,16 @@ inline constexpr double kLabelShare = 0.5;
 // A real multiplier (Im Lambda negligible against |Lambda|).
 bool is_real_multiplier(const CharacteristicExponent& c);
 
-// All exponents, identified: frequency resolved (with its sign: the conjugate
-// member of a pair has the negative one), participation, dominant mode.
-// `A0`: the averaged system (2n + e square: e extra first-order states, e.g. the inflow states,
-// which get participations of their own after the n modes); `vacuum`: the basis' n rotating
-// frequencies (the estimate of a mode that no eigenvalue of A0 is dominated by; 0 for an extra state).
+// All exponents, identified by the harmonic content of their Floquet modes (solve/floquet_modes.hpp):
+// participation (the modes' energy shares over the period, then the extra first-order states', e.g.
+// inflow or airfoil states), dominant mode, and the frequency at which that mode moves most (signed:
+// the conjugate member of a pair has the negative one; a real multiplier's is locked at k/2 >= 0).
+// `samples`: Phi(2 pi k / K), k = 0 .. K - 1, of the transition-matrix integration; empty for the
+// exponents of a constant system (eigenvalues of A: Im eta is the frequency). `vacuum`: the basis'
+// n rotating frequencies (the modes' stiffness in the energy weights).
 std::vector<IdentifiedExponent> identify_all_exponents(const std::vector<CharacteristicExponent>& exps,
-                                                       const Eigen::MatrixXd& A0, const std::vector<double>& vacuum);
+                                                       const std::vector<Eigen::MatrixXd>& samples,
+                                                       const std::vector<double>& vacuum);
 
 // The locked frequency of a real exponent: Im(eta) + k (k >= 0, so 0, 1, 2, ... for
 // Lambda > 0 and 1/2, 3/2, ... for Lambda < 0) nearest `estimate`.

@@ -14,13 +14,21 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   ode.max_steps = o.max_steps;
   // transition_history integrates by Adams, not BDF: Phi' = A Phi is oscillatory and not stiff
   // (doc/theory/floquet.md, "Integrator").
+  std::vector<double> times;
+  for (int k = 1; k < o.samples; ++k) times.push_back(o.period * k / o.samples);
+  times.push_back(o.period);
   TransitionHistory h;
   try {
-    h = o.magnus ? magnus_transition_history(A, n, {o.period}, ode) : transition_history(A, n, {o.period}, ode, o.threads);
+    h = o.magnus ? magnus_transition_history(A, n, times, ode) : transition_history(A, n, times, ode, o.threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("Floquet ") + e.what());
   }
-  return {h.phi.back(), h.steps};
+  TransitionMatrix t{h.phi.back(), h.steps, {}};
+  if (o.samples > 0) {
+    t.samples.push_back(Eigen::MatrixXd::Identity(n, n));
+    t.samples.insert(t.samples.end(), h.phi.begin(), h.phi.end() - 1);
+  }
+  return t;
 }
 
 void sort_least_stable_first(std::vector<CharacteristicExponent>& exponents) {

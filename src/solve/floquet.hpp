@@ -8,6 +8,7 @@
 //   modulo 1/rev (T = 2 pi), the integer ambiguity resolved by an estimate.
 // (doc/theory/floquet.md)
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,11 +26,15 @@ struct TransitionOptions {
   long max_steps = 200000;
   int threads = 2;  // columns integrated concurrently
   bool magnus = false;  // the Magnus integrator (serial, step doubling) instead of CVODE Adams
+  // > 0: Phi also at psi_k = k T / samples, k = 0 .. samples - 1 (CVODE's dense output between its own
+  // steps: Phi(T) is unchanged), for the harmonic content of the Floquet modes (solve/floquet_modes.hpp).
+  int samples = 0;
 };
 
 struct TransitionMatrix {
   Eigen::MatrixXd phi;  // Phi(T)
   long steps = 0;       // CVODE steps, all columns
+  std::vector<Eigen::MatrixXd> samples;  // Phi(k T / samples), k = 0 .. samples - 1 (options.samples > 0)
 };
 
 // Throws SolverError (with CVODE's message and the column) if CVODE fails.
@@ -39,6 +44,9 @@ struct CharacteristicExponent {
   std::complex<double> multiplier;  // Lambda
   std::complex<double> exponent;    // eta = ln(Lambda) / T; Im in (-1/(2T/2pi), ...] before resolution
   Eigen::VectorXcd eigenvector;
+  // A constant system's exponent (an eigenvalue s of A, solve/constant_coefficient.hpp): Im s, the
+  // frequency without the integer ambiguity of ln (unset for exponents of a transition matrix).
+  std::optional<double> exact_frequency;
 };
 
 // Decreasing real part of the exponent (least stable first), then decreasing imaginary part.

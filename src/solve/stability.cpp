@@ -11,12 +11,29 @@
 
 namespace imra::solve {
 
-std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& all,
-                                         const std::vector<std::string>& labels,
+namespace {
+// The other member of a complex pair (the conjugate multiplier), or all.size().
+size_t conjugate_member(const std::vector<IdentifiedExponent>& all, size_t k) {
+  const std::complex<double> target = std::conj(all[k].exponent.multiplier);
+  size_t best = all.size();
+  double bd = 1e-9 * std::abs(target);
+  for (size_t j = 0; j < all.size(); ++j) {
+    const double d = std::abs(all[j].exponent.multiplier - target);
+    if (j != k && d <= bd) best = j, bd = d;
+  }
+  return best;
+}
+}  // namespace
+
+std::vector<ModeExponent> mode_exponents(std::vector<IdentifiedExponent>& all, const std::vector<std::string>& labels,
                                          const std::vector<ModeExponent>* previous) {
   const int n = static_cast<int>(labels.size());
   std::vector<ModeExponent> out(static_cast<size_t>(n));
   std::vector<bool> used(all.size(), false);
+  // The frequencies of the harmonic content (identify_all_exponents), before a continued row moves
+  // its exponent to the branch nearest its previous frequency.
+  std::vector<double> harmonic_frequency;
+  for (const auto& e : all) harmonic_frequency.push_back(e.frequency);
   // A row takes the upper member of a complex pair (frequency >= 0) or a real exponent.
   auto candidate = [&](size_t k) {
     return is_real_multiplier(all[k].exponent) || all[k].frequency >= 0.0;
@@ -38,19 +55,36 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
     used[k] = true;
   };
   if (previous && static_cast<int>(previous->size()) == n) {
-    // Continuation: nearest exponent to the previous point's, greedy in order of distance.
-    struct Pair { double d; int m; size_t k; };
+    // Continuation: nearest exponent to the previous point's, greedy in order of distance, each
+    // on the branch (Im eta + k, a real multiplier's k/2) nearest the previous frequency, so that a
+    // sweep's rows stay on their branches where the dominant harmonic changes (doc/theory/floquet.md).
+    struct Pair { double d; int m; size_t k; double f; };
     std::vector<Pair> pairs;
-    for (int m = 0; m < n; ++m)
-      for (size_t k = 0; k < all.size(); ++k)
-        if (candidate(k) && (*previous)[static_cast<size_t>(m)].found) {
-          const double d = std::hypot(all[k].damping - (*previous)[static_cast<size_t>(m)].real,
-                                      all[k].frequency - (*previous)[static_cast<size_t>(m)].frequency);
-          pairs.push_back({d, m, k});
-        }
+    for (int m = 0; m < n; ++m) {
+      const ModeExponent& prev = (*previous)[static_cast<size_t>(m)];
+      if (!prev.found) continue;
+      for (size_t k = 0; k < all.size(); ++k) {
+        const CharacteristicExponent& c = all[k].exponent;
+        const bool real = is_real_multiplier(c);
+        const double f = real ? locked_frequency(c, prev.frequency) : resolve_frequency(c.exponent.imag(), prev.frequency);
+        if (!real && f < 0.0) continue;  // a row holds the upper member
+        pairs.push_back({std::hypot(all[k].damping - prev.real, f - prev.frequency), m, k, f});
+      }
+    }
     std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
-    for (const Pair& p : pairs)
-      if (!out[static_cast<size_t>(p.m)].found && !used[p.k]) take(p.m, p.k, true);
+    for (const Pair& p : pairs) {
+      if (out[static_cast<size_t>(p.m)].found || used[p.k]) continue;
+      if (!is_real_multiplier(all[p.k].exponent)) {
+        const size_t partner = conjugate_member(all, p.k);
+        if (partner < all.size()) {
+          if (used[partner]) continue;
+          all[partner].frequency = -p.f;
+          used[partner] = true;
+        }
+      }
+      all[p.k].frequency = p.f;
+      take(p.m, p.k, true);
+    }
   }
   // By participation: the candidate identified with the mode.
   for (int m = 0; m < n; ++m) {
@@ -83,10 +117,12 @@ std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& 
     for (size_t k = 0; k < all.size(); ++k)
       if (!used[k] && is_real_multiplier(all[k].exponent) &&
           (all[k].exponent.multiplier.real() < 0) == (e.exponent.multiplier.real() < 0) &&
-          std::abs(all[k].frequency - e.frequency) < 1e-9 && all[k].participation[static_cast<size_t>(m)] > bp)
+          std::abs(harmonic_frequency[k] - harmonic_frequency[static_cast<size_t>(r.index)]) < 1e-9 &&
+          all[k].participation[static_cast<size_t>(m)] > bp)
         best = k, bp = all[k].participation[static_cast<size_t>(m)];
     if (best == all.size()) continue;
     used[best] = true;
+    all[best].frequency = e.frequency;  // both members locked at the row's k/2
     if (all[best].damping > e.damping) {
       const int lower = r.index;
       const bool continued = r.continued;
@@ -120,7 +156,7 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
       const ConstantSystem c = constant_state_matrix(eq, f, r, kCheckAzimuths, o.parallel);
       if (c.constant) {
         s.route = "eigenvalues of the constant A (axisymmetric condition)";
-        s.all = identify_all_exponents(constant_system_exponents(c.A), c.A, eq.mode_frequencies());
+        s.all = identify_all_exponents(constant_system_exponents(c.A), {}, eq.mode_frequencies());
         s.modes = mode_exponents(s.all, s.labels);
         return s;
       }
@@ -135,13 +171,12 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
   to.absolute_tolerance = 1e-2 * o.relative_tolerance;
   to.threads = o.parallel ? o.parallel->threads() : 2;
   to.magnus = o.magnus;
+  to.samples = static_cast<int>(A.size());  // the Floquet modes' harmonic content (solve/floquet_modes.hpp)
   const TransitionMatrix T = transition_matrix([&interp](double psi, Eigen::MatrixXd& M) { interp.evaluate(psi, M); },
                                                eq.state_size(), to);
-  Eigen::MatrixXd A0 = Eigen::MatrixXd::Zero(A.front().rows(), A.front().cols());
-  for (const auto& a : A) A0 += a / static_cast<double>(A.size());
   s.steps = T.steps;
   s.magnus = o.magnus;
-  s.all = identify_all_exponents(characteristic_exponents(T.phi), A0, eq.mode_frequencies());
+  s.all = identify_all_exponents(characteristic_exponents(T.phi), T.samples, eq.mode_frequencies());
   s.modes = mode_exponents(s.all, s.labels);
   return s;
 }

@@ -75,8 +75,10 @@ StabilityResult floquet_stability(const BladeEquations& eq, const FlightState& f
                                   double relative_tolerance = 1e-11);
 
 // Identification of the exponents with the modes; `previous` (a sweep's last
-// point) keeps each mode on its own branch when participations are ambiguous.
-std::vector<ModeExponent> mode_exponents(const std::vector<IdentifiedExponent>& all,
+// point) keeps each mode on its own branch when participations are ambiguous, and puts a
+// continued row's exponent (with its conjugate, in `all`) on the frequency branch Im eta + k nearest
+// the previous point's frequency (the harmonic content may favour another k from point to point).
+std::vector<ModeExponent> mode_exponents(std::vector<IdentifiedExponent>& all,
                                          const std::vector<std::string>& labels,
                                          const std::vector<ModeExponent>* previous = nullptr);
 
