@@ -7,6 +7,7 @@
 #include "aero/airfoil_table.hpp"
 #include "aero/dynamic_inflow.hpp"
 #include "solve/blade_equations.hpp"
+#include "solve/extra_states_check.hpp"
 #include "solve/test_blade.hpp"
 
 namespace imra::solve {
@@ -28,19 +29,7 @@ BladeEquations with_states(const test::Blade& b, int stations, bool inflow = fal
 
 // Forward flight at mu = 0.3 with cyclic pitch and Drees inflow (and inflow-state equations for the
 // blades that carry them).
-FlightState flight(const test::Blade& b) {
-  FlightState f;
-  f.controls = {0.15, 0.02, -0.05};
-  f.stream.mu_x = 0.3;
-  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
-  const aero::PittPeters p = aero::pitt_peters({0.3, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
-  f.inflow_states.reference = Eigen::Vector3d(0.005, 0.0002, -0.0001);
-  f.inflow_states.thrust_weight = b.rotor.n_blades;
-  f.inflow_states.moment_weight = b.rotor.n_blades;
-  return f;
-}
+FlightState flight(const test::Blade& b) { return test::flight_with_inflow_equations(b, 0.3); }
 
 // The state matrix against central differences of the nonlinear state rate in every direction, row
 // block by row block against its own scale, and the linearization exact at its point.
@@ -116,21 +105,8 @@ TEST(AirfoilStates, StateMatrixWithInflowStatesAndTable) {
 TEST(AirfoilStates, ZeroStatesAreTheQuasiSteadyBlade) {
   const test::Blade b = test::baseline();
   const BladeEquations with = with_states(b, 4), without = with_states(b, 0);
-  const FlightState f = flight(b);
+  test::expect_zero_extra_states_are_the_blade_without_them(with, without, flight(b), 8);
   const int n = with.size();
-  Eigen::VectorXd y(n), yd(n), ydd(n);
-  for (int i = 0; i < n; ++i) y[i] = 0.01 * std::cos(i), yd[i] = 0.02 * std::sin(i), ydd[i] = 0.003 * i;
-  const Eigen::VectorXd x0 = without.state(y, yd), xd0 = without.state(yd, ydd);
-  const Eigen::VectorXd x1 = with.state(y, yd), xd1 = with.state(yd, ydd);
-  ASSERT_EQ(x1.size(), 2 * n + 8);
-  const BladeEvaluation e0 = without.evaluate_state(x0, xd0, 0.7, f), e1 = with.evaluate_state(x1, xd1, 0.7, f);
-  EXPECT_EQ((e0.residual - e1.residual.head(n)).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ((e0.hub.force - e1.hub.force).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ((e0.hub.moment - e1.hub.moment).cwiseAbs().maxCoeff(), 0.0);
-  const StateLinearization l0 = without.linearize_state(x0, xd0, 0.7, f), l1 = with.linearize_state(x1, xd1, 0.7, f);
-  EXPECT_EQ((l0.A - l1.A.topLeftCorner(2 * n, 2 * n)).cwiseAbs().maxCoeff(), 0.0);
-  const StateLinearization l2 = with.linearize_state(x0, xd0, 0.7, f);
-  EXPECT_EQ((l2.A - l1.A).cwiseAbs().maxCoeff(), 0.0);
   const std::vector<std::string> labels = with.exponent_labels();
   ASSERT_EQ(static_cast<int>(labels.size()), n + 8);
   EXPECT_EQ(labels[static_cast<size_t>(n)], "AIRF1");

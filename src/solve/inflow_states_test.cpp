@@ -9,6 +9,7 @@
 #include "solve/parallel_equations.hpp"
 #include "solve/periodic_response.hpp"
 #include "solve/quasilinearization.hpp"
+#include "solve/extra_states_check.hpp"
 #include "solve/test_blade.hpp"
 
 namespace imra::solve {
@@ -25,19 +26,7 @@ BladeEquations with_states(const test::Blade& b, bool states) {
 
 // Forward flight at mu = 0.2 with cyclic pitch, Drees inflow and the inflow-state equations of
 // the same flow; every closure weight nonzero so that all the coupling blocks are exercised.
-FlightState flight(const test::Blade& b) {
-  FlightState f;
-  f.controls = {0.15, 0.02, -0.05};
-  f.stream.mu_x = 0.2;
-  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
-  const aero::PittPeters p = aero::pitt_peters({0.2, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
-  f.inflow_states.reference = Eigen::Vector3d(0.005, 0.0002, -0.0001);
-  f.inflow_states.thrust_weight = b.rotor.n_blades;
-  f.inflow_states.moment_weight = b.rotor.n_blades;
-  return f;
-}
+FlightState flight(const test::Blade& b) { return test::flight_with_inflow_equations(b, 0.2); }
 
 }  // namespace
 
@@ -86,22 +75,8 @@ TEST(InflowStates, StateMatrixIsTheDerivativeOfTheStateRate) {
 TEST(InflowStates, ZeroStatesAreTheBladeWithoutThem) {
   const test::Blade b = test::baseline();
   const BladeEquations with = with_states(b, true), without = with_states(b, false);
-  EXPECT_EQ(without.extra_states(), 0);
-  const FlightState f = flight(b);
+  test::expect_zero_extra_states_are_the_blade_without_them(with, without, flight(b), 3);
   const int n = with.size();
-  Eigen::VectorXd y(n), yd(n), ydd(n);
-  for (int i = 0; i < n; ++i) y[i] = 0.01 * std::cos(i), yd[i] = 0.02 * std::sin(i), ydd[i] = 0.003 * i;
-  const Eigen::VectorXd x0 = without.state(y, yd), xd0 = without.state(yd, ydd);
-  const Eigen::VectorXd x1 = with.state(y, yd), xd1 = with.state(yd, ydd);
-  EXPECT_EQ(x1.size(), 2 * n + 3);
-  const BladeEvaluation e0 = without.evaluate_state(x0, xd0, 0.7, f), e1 = with.evaluate_state(x1, xd1, 0.7, f);
-  EXPECT_EQ((e0.residual - e1.residual.head(n)).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_EQ((e0.hub.force - e1.hub.force).cwiseAbs().maxCoeff(), 0.0);
-  const StateLinearization l0 = without.linearize_state(x0, xd0, 0.7, f), l1 = with.linearize_state(x1, xd1, 0.7, f);
-  EXPECT_EQ((l0.A - l1.A.topLeftCorner(2 * n, 2 * n)).cwiseAbs().maxCoeff(), 0.0);
-  // The response without the states (x of size 2n) is read as w = 0.
-  const StateLinearization l2 = with.linearize_state(x0, xd0, 0.7, f);
-  EXPECT_EQ((l2.A - l1.A).cwiseAbs().maxCoeff(), 0.0);
   const std::vector<std::string> labels = with.exponent_labels();
   ASSERT_EQ(static_cast<int>(labels.size()), n + 3);
   EXPECT_EQ(labels[static_cast<size_t>(n)], "INFL0");
