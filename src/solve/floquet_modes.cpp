@@ -6,12 +6,27 @@
 
 namespace imra::solve {
 
+StateWeights blade_state_weights(const std::vector<double>& omega, int extra) {
+  const int n = static_cast<int>(omega.size());
+  StateWeights w;
+  w.groups = n + extra;
+  for (int j = 0; j < n; ++j) w.group.push_back(j), w.weight.push_back(omega[static_cast<size_t>(j)] * omega[static_cast<size_t>(j)]);
+  for (int j = 0; j < n; ++j) w.group.push_back(j), w.weight.push_back(1.0);
+  for (int e = 0; e < extra; ++e) w.group.push_back(n + e), w.weight.push_back(1.0);
+  return w;
+}
+
 FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const std::vector<Eigen::MatrixXd>& samples,
                                         const std::vector<double>& omega, int extra) {
-  const int n = static_cast<int>(omega.size()), N = 2 * n + extra;
+  return floquet_mode_content(c, samples, blade_state_weights(omega, extra));
+}
+
+FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const std::vector<Eigen::MatrixXd>& samples,
+                                        const StateWeights& weights) {
+  const int N = static_cast<int>(weights.group.size());
   if (c.eigenvector.size() != N)
     throw std::invalid_argument("floquet_mode_content: the eigenvector has " + std::to_string(c.eigenvector.size()) +
-                                " components, not 2 x modes + extra states = " + std::to_string(N));
+                                " components, the weights " + std::to_string(N));
   const int K = samples.empty() ? 1 : static_cast<int>(samples.size());
   // p(psi_k) = exp(-eta psi_k) Phi(psi_k) v, one column per sample azimuth.
   Eigen::MatrixXcd p(N, K);
@@ -27,16 +42,11 @@ FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const s
   for (int k = 0; k < K; ++k)
     for (int j = 0; j < K; ++j) F(k, j) = std::polar(1.0 / K, -(h0 + j) * two_pi * k / K);
   const Eigen::MatrixXcd P = p * F;  // P(state, j): the amplitude of harmonic h0 + j
-  // Energy per state group and harmonic.
-  const int groups = n + extra;
-  Eigen::MatrixXd E(groups, K);
-  for (int j = 0; j < K; ++j) {
-    for (int m = 0; m < n; ++m) {
-      const double w = omega[static_cast<size_t>(m)];
-      E(m, j) = w * w * std::norm(P(m, j)) + std::norm(P(n + m, j));
-    }
-    for (int e = 0; e < extra; ++e) E(n + e, j) = std::norm(P(2 * n + e, j));
-  }
+  // Energy per state group and harmonic (F2).
+  const int groups = weights.groups;
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(groups, K);
+  for (int j = 0; j < K; ++j)
+    for (int i = 0; i < N; ++i) E(weights.group[static_cast<size_t>(i)], j) += weights.weight[static_cast<size_t>(i)] * std::norm(P(i, j));
   FloquetModeContent out;
   const Eigen::VectorXd share = E.rowwise().sum();
   const double total = share.sum();

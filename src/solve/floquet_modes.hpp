@@ -26,10 +26,23 @@ struct FloquetModeContent {
   int harmonic = 0;                   // h*
 };
 
+// How the states of a system weigh: state i belongs to group[i] (a mode, an extra state) with the
+// energy weight weight[i] (omega_j^2 for a modal displacement, 1 for a modal rate or a first-order
+// state), E_gh = sum_{i in g} weight_i |P_ih|^2.
+struct StateWeights {
+  std::vector<int> group;
+  std::vector<double> weight;
+  int groups = 0;
+};
+// One blade's state (y, ydot, w): n modes of frequencies omega (per rev), then `extra` states.
+StateWeights blade_state_weights(const std::vector<double>& omega, int extra);
+
 // `samples`: Phi(2 pi k / K), k = 0 .. K - 1 (Phi(0) = I), K >= 1; K = 1 (or a constant system's
 // eigenvector, Phi = I): the content of v itself at frequency Im eta, or at the constant system's
-// exact frequency (CharacteristicExponent::exact_frequency). `omega`: the n modes'
-// frequencies (per rev); the state is (y, ydot, w) with `extra` states w.
+// exact frequency (CharacteristicExponent::exact_frequency).
+FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const std::vector<Eigen::MatrixXd>& samples,
+                                        const StateWeights& weights);
+// The same for one blade's state (blade_state_weights(omega, extra)).
 FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const std::vector<Eigen::MatrixXd>& samples,
                                         const std::vector<double>& omega, int extra);
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "solve/exponent_labels.hpp"
+#include "solve/floquet_modes.hpp"
 #include "solve/fourier.hpp"
 #include "solve/quasilinearization.hpp"
 
@@ -34,40 +35,46 @@ const RotorExponent* RotorInflowStability::find(int mode, int group) const {
 
 namespace {
 
-// Blade k's own part of an eigenvector: its b states, the modal rates and any extra (rotating-frame)
-// states weighted by 1 / |eta| (they act as velocities, as in modal_participation).
-Eigen::VectorXcd blade_part(const Eigen::VectorXcd& v, int k, int n, int b, double scale) {
-  Eigen::VectorXcd m = v.segment(b * k, b);
-  m.tail(b - n) /= scale;
-  return m;
+// The rotor's states and their energy weights (doc/theory/floquet.md, "The harmonic content of a
+// Floquet mode"), in the order of the labels: the modes summed over the blades, the three inflow
+// states, then each blade's extra states (airfoil states) summed over the blades. Blade k's own states
+// at [b k, b (k + 1)): (y, ydot, its extra states); the inflow states last.
+StateWeights rotor_state_weights(const std::vector<double>& omega, int b, int N) {
+  const int n = static_cast<int>(omega.size()), extra = b - 2 * n;
+  const StateWeights one = blade_state_weights(omega, extra);  // groups: n modes, then the extra states
+  StateWeights w;
+  w.groups = n + 3 + extra;
+  for (int k = 0; k < N; ++k)
+    for (int i = 0; i < b; ++i) {
+      const int g = one.group[static_cast<size_t>(i)];
+      w.group.push_back(g < n ? g : g + 3);
+      w.weight.push_back(one.weight[static_cast<size_t>(i)]);
+    }
+  for (int i = 0; i < 3; ++i) w.group.push_back(n + i), w.weight.push_back(1.0);
+  return w;
 }
 
-RotorExponent identify(const CharacteristicExponent& c, int n, int b, int N, const std::vector<double>& frequencies,
-                       const std::vector<std::string>& labels) {
+RotorExponent identify(const CharacteristicExponent& c, int b, int N, const std::vector<Eigen::MatrixXd>& samples,
+                       const StateWeights& weights, const std::vector<std::string>& labels) {
   RotorExponent e;
   e.exponent = c;
-  const double scale = std::max(std::abs(c.exponent), 1e-3);
+  const FloquetModeContent content = floquet_mode_content(c, samples, weights);
+  e.participation = content.participation;
+  e.mode = content.mode;
+  e.frequency = content.frequency;
   const Eigen::VectorXcd& v = c.eigenvector;
-  // Participation, in the order of the labels: the modes summed over the blades, the three inflow
-  // states, then each blade's extra states (airfoil states) summed over the blades.
-  const int extra = b - 2 * n;
-  e.participation.assign(static_cast<size_t>(n + 3 + extra), 0.0);
-  for (int k = 0; k < N; ++k) {
-    const Eigen::VectorXcd m = blade_part(v, k, n, b, scale);
-    for (int j = 0; j < n; ++j) e.participation[static_cast<size_t>(j)] += std::norm(m[j]) + std::norm(m[n + j]);
-    for (int i = 0; i < extra; ++i) e.participation[static_cast<size_t>(n + 3 + i)] += std::norm(m[2 * n + i]);
-  }
-  for (int i = 0; i < 3; ++i) e.participation[static_cast<size_t>(n + i)] = std::norm(v[b * N + i]) / (scale * scale);
-  double total = 0.0;
-  for (double p : e.participation) total += p;
-  for (double& p : e.participation) p = total > 0 ? p / total : 0.0;
-  e.mode = static_cast<int>(std::max_element(e.participation.begin(), e.participation.end()) - e.participation.begin());
+  // Blade k's part of v, each state scaled by the square root of its energy weight.
+  auto blade_part = [&](int k) {
+    Eigen::VectorXcd m = v.segment(b * k, b);
+    for (int i = 0; i < b; ++i) m[i] *= std::sqrt(weights.weight[static_cast<size_t>(b * k + i)]);
+    return m;
+  };
   // The interblade phase groups: the discrete Fourier components of the blade parts over k.
   e.group_share.assign(static_cast<size_t>(N), 0.0);
   double gsum = 0.0;
   for (int p = 0; p < N; ++p) {
     Eigen::VectorXcd u = Eigen::VectorXcd::Zero(b);
-    for (int k = 0; k < N; ++k) u += blade_part(v, k, n, b, scale) * std::polar(1.0, -kTwoPi * p * k / N);
+    for (int k = 0; k < N; ++k) u += blade_part(k) * std::polar(1.0, -kTwoPi * p * k / N);
     e.group_share[static_cast<size_t>(p)] = u.squaredNorm();
     gsum += u.squaredNorm();
   }
@@ -78,16 +85,6 @@ RotorExponent identify(const CharacteristicExponent& c, int n, int b, int N, con
     for (int p = 1; 2 * p < N; ++p) e.group_share[static_cast<size_t>(p)] += e.group_share[static_cast<size_t>(N - p)],
                                     e.group_share[static_cast<size_t>(N - p)] = 0.0;
   e.group = static_cast<int>(std::max_element(e.group_share.begin(), e.group_share.end()) - e.group_share.begin());
-  // The frequency: of a complex exponent the branch Im eta + k nearest +omega or -omega (omega the dominant
-  // mode's rotating frequency), with its sign, so that of a conjugate pair one member has the frequency
-  // +omega and the other -omega; a real exponent's is locked at k/2.
-  const double estimate = e.mode < n ? frequencies[static_cast<size_t>(e.mode)] : 0.0;  // extra states: 0
-  if (is_real_multiplier(c)) {
-    e.frequency = locked_frequency(c, estimate);
-  } else {
-    const double up = resolve_frequency(c.exponent.imag(), estimate), down = resolve_frequency(c.exponent.imag(), -estimate);
-    e.frequency = std::abs(up - estimate) <= std::abs(down + estimate) ? up : down;
-  }
   e.label = labels[static_cast<size_t>(e.mode)] + " p=" + std::to_string(e.group);
   return e;
 }
@@ -142,10 +139,12 @@ RotorInflowStability rotor_inflow_stability(const BladeEquations& eq, const Flig
   to.absolute_tolerance = 1e-2 * o.relative_tolerance;
   to.threads = o.parallel ? o.parallel->threads() : 2;
   to.magnus = o.magnus;
+  to.samples = r.points();  // the Floquet modes' harmonic content
   const TransitionMatrix T = transition_matrix(rotor_matrix, S, to);
   out.steps = T.steps;
+  const StateWeights weights = rotor_state_weights(eq.mode_frequencies(), b, N);
   for (const CharacteristicExponent& c : characteristic_exponents(T.phi))
-    out.exponents.push_back(identify(c, n, b, N, eq.mode_frequencies(), out.state_labels));
+    out.exponents.push_back(identify(c, b, N, T.samples, weights, out.state_labels));
   return out;
 }
 
