@@ -10,9 +10,9 @@
 #include <string>
 
 #include "aero/airfoil_table.hpp"
-#include "aero/dynamic_inflow.hpp"
 #include "deck/shear_table.hpp"
 #include "solve/blade_equations.hpp"
+#include "solve/extra_states_check.hpp"
 #include "solve/test_blade.hpp"
 #include "structure/composite_lamina.hpp"
 
@@ -25,19 +25,8 @@ double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / (s > 0 ? s : 1.0);
 }
 
-FlightState flight(const test::Blade& b) {
-  FlightState f;
-  f.controls = {0.15, 0.03, -0.06};
-  f.stream.mu_x = 0.35;
-  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
-  const aero::PittPeters p = aero::pitt_peters({0.35, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
-  f.inflow_states.reference = Eigen::Vector3d(0.005, 0.0002, -0.0001);
-  f.inflow_states.thrust_weight = b.rotor.n_blades;
-  f.inflow_states.moment_weight = b.rotor.n_blades;
-  return f;
-}
+// Forward flight at mu = 0.35 with cyclic pitch, Drees inflow and the inflow states' equations.
+FlightState flight(const test::Blade& b) { return test::flight_with_inflow_equations(b, 0.35); }
 
 // The two routes at a deflected, moving state (and nonzero extra states) at four azimuths, one of them
 // with the retreating blade's root in reversed flow.
