@@ -371,8 +371,9 @@ void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::Ve
 
 // The loads and their derivatives with respect to the last `Blocks` of the blocks (y, y', y'')
 // (3: all, 1: y'' only), by the chain rule through the local variables: at each point the
-// section loads are differentiated in the local directions, z and z' by one ad::Gradient pass
-// over their 6 (Blocks - 1) directions, z'' in closed form (the loads are linear in z'':
+// section loads are differentiated in the local directions, z and z' by the hand-derived chain rule
+// in doubles (point_jacobian; Reference: by one ad::Gradient pass over their 12 directions, the check's
+// route), z'' in closed form (the loads are linear in z'':
 // section_inertia.hpp and section_aerodynamics.hpp, "acceleration Jacobian"), then
 // dL/dY = dL/dzeta dzeta/dY with dzeta/dY from the modal fields and the foreshortening
 // (doc/theory/blade-equations.md, "Linearization by local derivatives"). dQ and dH have Blocks n

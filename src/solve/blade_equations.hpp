@@ -10,7 +10,8 @@
 // quadrature; C the modal structural damping (DAMP card) and the root dampers.
 // R is linear in y'' (the inertia and apparent-mass loads are), so
 //   M(y) y'' = -R(y, y', 0),  M = dR/dy''.
-// Derivatives by automatic differentiation (local ad::Gradient passes and the chain rule) or, for the
+// Derivatives by the chain rule through the local variables (the section loads' local Jacobians written
+// out in doubles, or by ad::Gradient passes as the reference) or, for the
 // paper's finite-difference results, central differences (STRUCT JACOBIAN FD).
 // Also returns the loads the blade puts on the hub (for trim).
 //
