@@ -143,7 +143,19 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     if (a->text("MODEL") == "JONES") {
       ff.aero.airfoil_states = static_cast<int>(a->integer("NSTA"));
       ff.aero.airfoil_rate_scale = a->real("RATE");
-      if (!deck.first("FLOQUET"))
+      ff.aero.airfoil_states_in_response = a->text("RESPONSE") == "YES";
+      if (ff.aero.airfoil_states_in_response && ff.response.method != model::ResponseMethod::Quasilinearization)
+        diag.error((*a)["RESPONSE"].where,
+                   a->describe("RESPONSE") + " = YES needs PERIOD METHOD = QL (the first-order state form carries the "
+                       "airfoil states; harmonic balance and time integration do not), not " +
+                       model::response_method_name(ff.response.method),
+                   (*a)["RESPONSE"].width);
+      if (ff.aero.airfoil_states_in_response && ff.response.cross_check)
+        diag.error((*a)["RESPONSE"].where,
+                   a->describe("RESPONSE") + " = YES cannot be cross-checked by PERIOD CHECK = YES (the other two "
+                       "methods carry no airfoil states)",
+                   (*a)["RESPONSE"].width);
+      if (!ff.aero.airfoil_states_in_response && !deck.first("FLOQUET"))
         diag.warning((*a)["MODEL"].where,
                      a->describe("MODEL") + " = JONES acts on the stability analysis only, and the deck has no FLOQUET card",
                      (*a)["MODEL"].width);

@@ -120,14 +120,18 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "deficit of the normal velocity of every load point of the strip: the coefficients are read at the "
                "effective angle of W3 + deficit (the lift stays normal to the relative wind; the apparent-mass loads "
                "are unchanged). At zero frequency the states vanish and the loads are the quasi-steady ones. RATE "
-               "multiplies the rates b_i (1: Jones; large values approach the quasi-steady loads). The trim and the "
-               "periodic response are those without the card (the states are zero in steady flow). The 2 NSTA "
+               "multiplies the rates b_i (1: Jones; large values approach the quasi-steady loads). RESPONSE NO (the "
+               "default): the trim and the periodic response are those without the card (quasi-steady; the states "
+               "vanish in steady flow only). RESPONSE YES: the periodic response carries the states too (PERIOD "
+               "METHOD QL), and the trim is corrected on that response's loads, so that the response, the rotor loads, "
+               "the hub loads and the linearization of the stability analysis all have the unsteady lift. The 2 NSTA "
                "exponents of the states are listed as AIRF1, AIRF2, ... (AIRF2s-1 the slow and AIRF2s the fast state "
                "of station s; doc/theory/unsteady-airfoil.md). Default: no card, no airfoil states.",
                CardKind::Data, false, 0,
                {choice("MODEL", {"NONE", "JONES"}, "Airfoil-state model.").def("NONE"),
                 integer("NSTA", "Spanwise airfoil-state stations (strips).").def("4").ge(1).le(40),
-                real("RATE", D::None, "Factor on the states' rates b_i.").def("1.0").gt(0).le(1e4)}});
+                real("RATE", D::None, "Factor on the states' rates b_i.").def("1.0").gt(0).le(1e4),
+                choice("RESPONSE", {"NO", "YES"}, "The states in the periodic response and the trim too.").def("NO")}});
 
   r.push_back({"HUBLOAD", "Vibratory hub loads of the N-bladed rotor.",
                "For every converged forward-flight point: the blade's root loads over the azimuth (rotating hub "

@@ -71,6 +71,9 @@ struct AeroSpec {
   // their rates b_i multiplied by airfoil_rate_scale (doc/theory/unsteady-airfoil.md, "Coupling to the blade").
   int airfoil_states = 0;
   double airfoil_rate_scale = 1.0;
+  // AIRSTAT RESPONSE YES: the periodic response (quasilinearization) carries the states too, and the trim is
+  // corrected on its loads (doc/theory/unsteady-airfoil.md, "The states in the response and the trim").
+  bool airfoil_states_in_response = false;
 };
 
 // HUBLOAD card: the vibratory hub loads of every converged point (doc/theory/vibratory-hub-loads.md).

@@ -717,7 +717,8 @@ FlightState BladeEquations::with_extra_states(const FlightState& f, const Eigen:
   const int n = n_;
   if (x.size() <= 2 * n) return f;
   if (x.size() != state_size()) throw std::invalid_argument("BladeEquations: wrong number of extra states");
-  FlightState g = inflow_count() ? with_inflow_states(f, x.segment(2 * n, 3)) : f;
+  // Inflow states at rest add nothing (and need no inflow-state equations in f).
+  FlightState g = inflow_count() && !x.segment(2 * n, 3).isZero(0.0) ? with_inflow_states(f, x.segment(2 * n, 3)) : f;
   const int ns = static_cast<int>(stations_.size());
   if (ns) {
     const Eigen::VectorXd d = x.segment(airfoil_offset(), 2 * ns);

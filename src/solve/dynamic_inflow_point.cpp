@@ -15,12 +15,13 @@ Eigen::Vector2d closure_weights(model::InflowClosure c, int n) {
 }
 
 namespace {
-// The blade's aerodynamic hub loads at every azimuth of the response.
+// The blade's aerodynamic hub loads at every azimuth of the response (with the response's own extra
+// states, e.g. the airfoil states of AIRSTAT RESPONSE YES, in the flight state).
 std::vector<HubLoads> aerodynamic_loads(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r) {
   std::vector<HubLoads> a(static_cast<size_t>(r.points()));
   for (int j = 0; j < r.points(); ++j)
-    a[static_cast<size_t>(j)] =
-        eq.aerodynamic_hub_loads(r.y.col(j), r.yd.col(j), r.ydd.col(j), r.psi[static_cast<size_t>(j)], f);
+    a[static_cast<size_t>(j)] = eq.aerodynamic_hub_loads(r.y.col(j), r.yd.col(j), r.ydd.col(j), r.psi[static_cast<size_t>(j)],
+                                                         r.w.rows() ? eq.with_extra_states(f, r.state(j)) : f);
   return a;
 }
 // The inflow loads (10) of every azimuth with the closure weights (k_T, k_M).

@@ -16,6 +16,16 @@ namespace imra::solve {
 
 namespace {
 
+// The response with `count` extra states at rest before its own (w, w'): the airfoil states of the
+// response (AIRSTAT RESPONSE YES) in the state of a blade that carries the inflow states first.
+PeriodicResponse with_leading_zero_states(const PeriodicResponse& r, int count) {
+  PeriodicResponse out = r;
+  const int e = static_cast<int>(r.w.rows()), N = r.points();
+  out.w = out.wd = Eigen::MatrixXd::Zero(count + e, N);
+  if (e) out.w.bottomRows(e) = r.w, out.wd.bottomRows(e) = r.wd;
+  return out;
+}
+
 Eigen::Vector2d tip_flapping(const BladeEquations& eq, const PeriodicResponse& r) {
   Eigen::VectorXd w(r.points());
   for (int j = 0; j < r.points(); ++j) w[j] = eq.tip_deflection(r.y.col(j))[1];
@@ -204,6 +214,17 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     model::RotorModel point_rotor = rotor;
     point_rotor.air_density *= ps.density_ratio;
     const BladeEquations eq(point_rotor, modes, basis, ac.n_elements, ps.structure, ao);
+    // AIRSTAT RESPONSE YES: the response and the trim corrections on the blade with its airfoil states
+    // (doc/theory/unsteady-airfoil.md, "The states in the response and the trim"); the harmonic-balance
+    // trim stays quasi-steady and is their start.
+    std::unique_ptr<BladeEquations> with_airfoil;
+    if (ff.aero.airfoil_states > 0 && ff.aero.airfoil_states_in_response) {
+      AeroOptions aa = ao;
+      aa.airfoil_states = ff.aero.airfoil_states;
+      aa.indicial = indicial;
+      with_airfoil = std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, aa);
+    }
+    const BladeEquations& response_eq = with_airfoil ? *with_airfoil : eq;
     const ParallelEquations par(ac.threads > 0 ? ac.threads : hardware_threads());
     if (out.mode_labels.empty()) {
       out.mode_labels = eq.mode_labels();
@@ -248,28 +269,30 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     try {
       const model::ResponseSpec& rs = ff.response;
       PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
+      if (response_eq.extra_states() > 0)  // the airfoil states start at rest
+        start.w = start.wd = Eigen::MatrixXd::Zero(response_eq.extra_states(), start.points());
       // The trim corrections' solves reuse the previous solve's A(psi) (chord method,
       // doc/theory/periodic-response.md, "Chord iterations").
       QuasilinearizationChord chord;
       // With BASE PITT the corrections also carry the fixed point of the inflow's moments: each
       // response gives the rotor's mean aerodynamic moments, the trim's inflow takes them, until the trim
       // residuals and the inflow mismatch are both within the tolerance (doc/theory/dynamic-inflow.md).
-      const int max_corrections = pitt_base ? 16 : 8;
+      const int max_corrections = pitt_base || with_airfoil ? 16 : 8;
       const double lambda_ref = std::sqrt(std::max(ts.weight_coefficient, 1e-6) / 2.0);
       for (int it = 0; it <= max_corrections; ++it) {
         const Stopwatch response_clock;
-        fp.response = run_method(rs.method, eq, fp.flight, start, rs, fp.trim.coefficients, par, &chord);
+        fp.response = run_method(rs.method, response_eq, fp.flight, start, rs, fp.trim.coefficients, par, &chord);
         fp.timing.response_cpu += response_clock.cpu();
         fp.timing.response_wall += response_clock.wall();
         fp.timing.response_iterations += static_cast<int>(fp.response.history.size());
         if (!fp.response.converged) break;
-        fp.loads = rotor_loads(eq, fp.response, fp.flight);
+        fp.loads = rotor_loads(response_eq, fp.response, fp.flight);
         Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
         const double rmax = res.size() ? res.cwiseAbs().maxCoeff() : 0.0;
         fp.corrections.push_back({it, rmax, fp.response.history.empty() ? 0.0 : fp.response.history.back().residual});
         double mismatch = 0.0;
         if (pitt_base) {
-          const Eigen::Vector3d C = mean_inflow_loads(eq, fp.flight, fp.response);
+          const Eigen::Vector3d C = mean_inflow_loads(response_eq, fp.flight, fp.response);
           mismatch = steady_inflow_mismatch(fp.flight, C, lambda_ref);
           fp.corrections.back().inflow_mismatch = mismatch;
           if (mismatch > ts.tolerance) {
@@ -322,7 +345,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
       continue;
     }
 
-    if (ff.hub_loads.requested) fp.hub = vibratory_hub_loads(eq, fp.response, fp.flight, ff.hub_loads.multiples);
+    if (ff.hub_loads.requested) fp.hub = vibratory_hub_loads(response_eq, fp.response, fp.flight, ff.hub_loads.multiples);
     fp.tip.resize(3, fp.response.points());
     for (int j = 0; j < fp.response.points(); ++j) fp.tip.col(j) = eq.tip_deflection(fp.response.y.col(j));
 
@@ -339,7 +362,10 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
         // AIRSTAT: with the airfoil states (doc/theory/unsteady-airfoil.md, "Coupling to the blade").
         std::unique_ptr<BladeEquations> with_inflow;
         FlightState stability_flight = fp.flight;
-        if (ff.dynamic_inflow.active() || ff.aero.airfoil_states > 0) {
+        // The response's airfoil states (AIRSTAT RESPONSE YES) after the inflow states' place, at rest.
+        const PeriodicResponse stability_response =
+            ff.dynamic_inflow.active() && with_airfoil ? with_leading_zero_states(fp.response, 3) : fp.response;
+        if (ff.dynamic_inflow.active() || (ff.aero.airfoil_states > 0 && !with_airfoil)) {
           AeroOptions ai = ao;
           ai.inflow_states = ff.dynamic_inflow.active();
           ai.airfoil_states = ff.aero.airfoil_states;
@@ -347,14 +373,14 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
           with_inflow = std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, ai);
         }
         if (ff.dynamic_inflow.active()) {
-          fp.inflow = dynamic_inflow_point(*with_inflow, fp.flight, fp.response, ff.dynamic_inflow);
+          fp.inflow = dynamic_inflow_point(*with_inflow, fp.flight, stability_response, ff.dynamic_inflow);
           stability_flight.inflow_states = fp.inflow->equations;
         }
         StabilityResult s =
-            floquet_stability(with_inflow ? *with_inflow : eq, stability_flight, fp.response, so);
+            floquet_stability(with_inflow ? *with_inflow : response_eq, stability_flight, stability_response, so);
         // DYNINF ROTOR YES: all N blades coupled through the states, beside the single-blade closure.
         if (with_inflow && ff.dynamic_inflow.rotor)
-          fp.rotor_inflow = rotor_inflow_stability(*with_inflow, stability_flight, fp.response, so);
+          fp.rotor_inflow = rotor_inflow_stability(*with_inflow, stability_flight, stability_response, so);
         fp.timing.stability_cpu = stability_clock.cpu();
         fp.timing.stability_wall = stability_clock.wall();
         if (!previous.empty()) s.modes = mode_exponents(s.all, s.labels, &previous);
