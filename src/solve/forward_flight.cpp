@@ -106,6 +106,60 @@ struct PointSetup {
   double density_ratio = 1.0;  // air density / the deck's (SWEEP RHO)
 };
 
+// What builds the blade equations of a point: with other aerodynamic options, the blade with the
+// inflow or airfoil states.
+struct PointBlade {
+  const model::RotorModel& rotor;
+  const fem::ModalSolution& modes;
+  const std::vector<int>& basis;
+  int n_elements;
+  const model::StructuralOptions& structure;
+  const AeroOptions& aero;
+  const aero::IndicialCoefficients& indicial;
+};
+
+// The Floquet stability of a converged point (doc/theory/floquet.md) into fp.stability (and fp.inflow,
+// fp.rotor_inflow), its rows continued from the previous point's. DYNINF: the blade with the Pitt-Peters
+// inflow states, linearized about the same response (doc/theory/dynamic-inflow.md, "Trim, response and
+// stability"); AIRSTAT: with the airfoil states (doc/theory/unsteady-airfoil.md, "Coupling to the blade"),
+// which `response_eq` already carries when they are in the response (states_in_response).
+void point_stability(FlightPoint& fp, const model::ForwardFlightCase& ff, const PointBlade& blade,
+                     const BladeEquations& response_eq, bool states_in_response, const ParallelEquations& par,
+                     std::vector<ModeExponent>& previous) {
+  StabilityOptions so;
+  so.relative_tolerance = ff.stability.tolerance;
+  so.route = ff.stability.route;
+  so.magnus = ff.stability.magnus;
+  so.parallel = &par;
+  const Stopwatch stability_clock;
+  std::unique_ptr<BladeEquations> with_states;
+  FlightState stability_flight = fp.flight;
+  // The response's airfoil states (AIRSTAT RESPONSE YES) after the inflow states' place, at rest.
+  const PeriodicResponse stability_response =
+      ff.dynamic_inflow.active() && states_in_response ? with_leading_zero_states(fp.response, 3) : fp.response;
+  if (ff.dynamic_inflow.active() || (ff.aero.airfoil_states > 0 && !states_in_response)) {
+    AeroOptions ai = blade.aero;
+    ai.inflow_states = ff.dynamic_inflow.active();
+    ai.airfoil_states = ff.aero.airfoil_states;
+    ai.indicial = blade.indicial;
+    with_states = std::make_unique<BladeEquations>(blade.rotor, blade.modes, blade.basis, blade.n_elements,
+                                                   blade.structure, ai);
+  }
+  if (ff.dynamic_inflow.active()) {
+    fp.inflow = dynamic_inflow_point(*with_states, fp.flight, stability_response, ff.dynamic_inflow);
+    stability_flight.inflow_states = fp.inflow->equations;
+  }
+  StabilityResult s = floquet_stability(with_states ? *with_states : response_eq, stability_flight, stability_response, so);
+  // DYNINF ROTOR YES: all N blades coupled through the states, beside the single-blade closure.
+  if (with_states && ff.dynamic_inflow.rotor)
+    fp.rotor_inflow = rotor_inflow_stability(*with_states, stability_flight, stability_response, so);
+  fp.timing.stability_cpu = stability_clock.cpu();
+  fp.timing.stability_wall = stability_clock.wall();
+  if (!previous.empty()) s.modes = mode_exponents(s.all, s.labels, &previous);
+  previous = s.modes;
+  fp.stability = std::move(s);
+}
+
 }  // namespace
 
 PointBlock block_of(int points, int rank, int ranks) {
@@ -351,41 +405,8 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
 
     if (ff.stability.requested) {
       try {
-        StabilityOptions so;
-        so.relative_tolerance = ff.stability.tolerance;
-        so.route = ff.stability.route;
-        so.magnus = ff.stability.magnus;
-        so.parallel = &par;
-        const Stopwatch stability_clock;
-        // DYNINF: the blade with the Pitt-Peters inflow states, linearized about the same response
-        // (doc/theory/dynamic-inflow.md, "Trim, response and stability").
-        // AIRSTAT: with the airfoil states (doc/theory/unsteady-airfoil.md, "Coupling to the blade").
-        std::unique_ptr<BladeEquations> with_inflow;
-        FlightState stability_flight = fp.flight;
-        // The response's airfoil states (AIRSTAT RESPONSE YES) after the inflow states' place, at rest.
-        const PeriodicResponse stability_response =
-            ff.dynamic_inflow.active() && with_airfoil ? with_leading_zero_states(fp.response, 3) : fp.response;
-        if (ff.dynamic_inflow.active() || (ff.aero.airfoil_states > 0 && !with_airfoil)) {
-          AeroOptions ai = ao;
-          ai.inflow_states = ff.dynamic_inflow.active();
-          ai.airfoil_states = ff.aero.airfoil_states;
-          ai.indicial = indicial;
-          with_inflow = std::make_unique<BladeEquations>(point_rotor, modes, basis, ac.n_elements, ps.structure, ai);
-        }
-        if (ff.dynamic_inflow.active()) {
-          fp.inflow = dynamic_inflow_point(*with_inflow, fp.flight, stability_response, ff.dynamic_inflow);
-          stability_flight.inflow_states = fp.inflow->equations;
-        }
-        StabilityResult s =
-            floquet_stability(with_inflow ? *with_inflow : response_eq, stability_flight, stability_response, so);
-        // DYNINF ROTOR YES: all N blades coupled through the states, beside the single-blade closure.
-        if (with_inflow && ff.dynamic_inflow.rotor)
-          fp.rotor_inflow = rotor_inflow_stability(*with_inflow, stability_flight, stability_response, so);
-        fp.timing.stability_cpu = stability_clock.cpu();
-        fp.timing.stability_wall = stability_clock.wall();
-        if (!previous.empty()) s.modes = mode_exponents(s.all, s.labels, &previous);
-        previous = s.modes;
-        fp.stability = std::move(s);
+        point_stability(fp, ff, PointBlade{point_rotor, modes, basis, ac.n_elements, ps.structure, ao, indicial},
+                        response_eq, with_airfoil != nullptr, par, previous);
       } catch (const std::exception& e) {
         fp.status = "stability failed";
         fp.failure = e.what();
