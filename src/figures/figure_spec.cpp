@@ -282,13 +282,22 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
 
   StallLoopData stall;
   std::string stall_shown, stall_sha;
+  // The data file a card's field names, resolved as above; false, with the error on the field, when it
+  // cannot be read.
+  auto readable = [&](const Card& c, const char* field, const char* what, fs::path& p) {
+    p = resolve(c, c.text(field));
+    const std::string why = unreadable(p);
+    if (!why.empty())
+      field_error(diag, c, field,
+                  ": cannot read " + std::string(what) + " table '" + c.text(field) + "' (" + shown(fs::absolute(p)) + "): " + why);
+    return why.empty();
+  };
+
   if (const Card* sc = d.first("STALLPT"); sc && kind == Kind::Stall) {
-    const fs::path p = resolve(*sc, sc->text("TABLE"));
+    fs::path p;
+    const bool ok = readable(*sc, "TABLE", "C81", p);
     stall_shown = shown(p);
-    if (std::string why = unreadable(p); !why.empty()) {
-      field_error(diag, *sc, "TABLE",
-                  ": cannot read C81 table '" + sc->text("TABLE") + "' (" + shown(fs::absolute(p)) + "): " + why);
-    } else {
+    if (ok) {
       try {
         stall.table = aero::AirfoilTable::read_c81(p.string());
         std::string bytes;
@@ -312,12 +321,10 @@ std::optional<FigureJob> read_plot_spec(const std::string& spec_path, const Plot
   ShearLawData sdata;
   std::string table_sha, table_shown;
   if (const Card* sc = d.first("SHEAR"); sc && kind == Kind::Stress) {
-    const fs::path p = resolve(*sc, sc->text("FILE"));
+    fs::path p;
+    const bool ok = readable(*sc, "FILE", "SHEARTB", p);
     table_shown = shown(p);
-    if (std::string why = unreadable(p); !why.empty()) {
-      field_error(diag, *sc, "FILE",
-                  ": cannot read SHEARTB table '" + sc->text("FILE") + "' (" + shown(fs::absolute(p)) + "): " + why);
-    } else {
+    if (ok) {
       // The deck reader reads the table (a data file): its problems are located in the table itself.
       const int errors_before = diag.error_count();
       deck::ShearTableFile t = deck::read_shear_table_file(p.string(), diag);
