@@ -106,6 +106,61 @@ struct PointSetup {
   double density_ratio = 1.0;  // air density / the deck's (SWEEP RHO)
 };
 
+// The deck's response method at the trim, and the trim corrected on its response: Newton steps on the
+// trim variables with the harmonic-balance trim's reduced Jacobian (doc/theory/trim.md), each on a new
+// response whose solve reuses the previous solve's A(psi) (chord method, doc/theory/periodic-response.md,
+// "Chord iterations"). `response_eq` is the blade of the response (with the airfoil states of AIRSTAT
+// RESPONSE YES), `eq` the quasi-steady blade of the trim. With BASE PITT the corrections also carry the
+// fixed point of the inflow's moments: each response gives the rotor's mean aerodynamic moments, the
+// trim's inflow takes them, until the trim residuals and the inflow mismatch are both within the
+// tolerance (doc/theory/dynamic-inflow.md). fp.response.converged false: not converged (its history says why).
+void correct_trim_on_response(FlightPoint& fp, TrimProblem& tp, const model::TrimSpec& ts,
+                              const model::ResponseSpec& rs, const BladeEquations& eq,
+                              const BladeEquations& response_eq, bool pitt_base, const ParallelEquations& par) {
+  PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
+  if (response_eq.extra_states() > 0)  // the airfoil states start at rest
+    start.w = start.wd = Eigen::MatrixXd::Zero(response_eq.extra_states(), start.points());
+  QuasilinearizationChord chord;
+  // The fixed points (BASE PITT, the airfoil states' loads) converge linearly: more steps.
+  const int max_corrections = pitt_base || response_eq.extra_states() > 0 ? 16 : 8;
+  const double lambda_ref = std::sqrt(std::max(ts.weight_coefficient, 1e-6) / 2.0);
+  for (int it = 0; it <= max_corrections; ++it) {
+    const Stopwatch response_clock;
+    fp.response = run_method(rs.method, response_eq, fp.flight, start, rs, fp.trim.coefficients, par, &chord);
+    fp.timing.response_cpu += response_clock.cpu();
+    fp.timing.response_wall += response_clock.wall();
+    fp.timing.response_iterations += static_cast<int>(fp.response.history.size());
+    if (!fp.response.converged) return;
+    fp.loads = rotor_loads(response_eq, fp.response, fp.flight);
+    Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
+    const double rmax = res.size() ? res.cwiseAbs().maxCoeff() : 0.0;
+    fp.corrections.push_back({it, rmax, fp.response.history.empty() ? 0.0 : fp.response.history.back().residual});
+    double mismatch = 0.0;
+    if (pitt_base) {
+      const Eigen::Vector3d C = mean_inflow_loads(response_eq, fp.flight, fp.response);
+      mismatch = steady_inflow_mismatch(fp.flight, C, lambda_ref);
+      fp.corrections.back().inflow_mismatch = mismatch;
+      if (mismatch > ts.tolerance) {
+        tp.set_steady_pitt_peters(C.tail<2>());
+        res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
+      }
+    }
+    if ((rmax <= ts.tolerance && mismatch <= ts.tolerance) || tp.size() == 0) return;
+    if (it == max_corrections) {
+      fp.response.converged = false;
+      fp.response.history.push_back(
+          {it, std::max(rmax, mismatch), 0.0,
+           pitt_base ? "the trim correction did not converge (max |trim residual| " + std::to_string(rmax) +
+                           ", steady Pitt-Peters inflow mismatch " + std::to_string(mismatch) + ")"
+                     : "the trim correction did not converge"});
+      return;
+    }
+    fp.trim_variables -= fp.trim.reduced_jacobian.partialPivLu().solve(res);
+    fp.flight = tp.flight_state(fp.trim_variables);
+    start = fp.response;
+  }
+}
+
 // What builds the blade equations of a point: with other aerodynamic options, the blade with the
 // inflow or airfoil states.
 struct PointBlade {
@@ -322,53 +377,7 @@ ForwardFlightResults solve_forward_flight(const model::AnalysisCase& ac, const m
     // The deck's response method at the trim, and the trim corrected on its response.
     try {
       const model::ResponseSpec& rs = ff.response;
-      PeriodicResponse start = resample(fp.trim.response, rs.azimuths);
-      if (response_eq.extra_states() > 0)  // the airfoil states start at rest
-        start.w = start.wd = Eigen::MatrixXd::Zero(response_eq.extra_states(), start.points());
-      // The trim corrections' solves reuse the previous solve's A(psi) (chord method,
-      // doc/theory/periodic-response.md, "Chord iterations").
-      QuasilinearizationChord chord;
-      // With BASE PITT the corrections also carry the fixed point of the inflow's moments: each
-      // response gives the rotor's mean aerodynamic moments, the trim's inflow takes them, until the trim
-      // residuals and the inflow mismatch are both within the tolerance (doc/theory/dynamic-inflow.md).
-      const int max_corrections = pitt_base || with_airfoil ? 16 : 8;
-      const double lambda_ref = std::sqrt(std::max(ts.weight_coefficient, 1e-6) / 2.0);
-      for (int it = 0; it <= max_corrections; ++it) {
-        const Stopwatch response_clock;
-        fp.response = run_method(rs.method, response_eq, fp.flight, start, rs, fp.trim.coefficients, par, &chord);
-        fp.timing.response_cpu += response_clock.cpu();
-        fp.timing.response_wall += response_clock.wall();
-        fp.timing.response_iterations += static_cast<int>(fp.response.history.size());
-        if (!fp.response.converged) break;
-        fp.loads = rotor_loads(response_eq, fp.response, fp.flight);
-        Eigen::VectorXd res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
-        const double rmax = res.size() ? res.cwiseAbs().maxCoeff() : 0.0;
-        fp.corrections.push_back({it, rmax, fp.response.history.empty() ? 0.0 : fp.response.history.back().residual});
-        double mismatch = 0.0;
-        if (pitt_base) {
-          const Eigen::Vector3d C = mean_inflow_loads(response_eq, fp.flight, fp.response);
-          mismatch = steady_inflow_mismatch(fp.flight, C, lambda_ref);
-          fp.corrections.back().inflow_mismatch = mismatch;
-          if (mismatch > ts.tolerance) {
-            tp.set_steady_pitt_peters(C.tail<2>());
-            res = tp.residuals(fp.trim_variables, fp.loads, tip_flapping(eq, fp.response));
-          }
-        }
-        if ((rmax <= ts.tolerance && mismatch <= ts.tolerance) || tp.size() == 0) break;
-        if (it == max_corrections) {
-          fp.response.converged = false;
-          fp.response.history.push_back(
-              {it, std::max(rmax, mismatch), 0.0,
-               pitt_base ? "the trim correction did not converge (max |trim residual| " + std::to_string(rmax) +
-                               ", steady Pitt-Peters inflow mismatch " + std::to_string(mismatch) + ")"
-                         : "the trim correction did not converge"});
-          break;
-        }
-        // Newton step on the trim variables with the harmonic-balance trim's reduced Jacobian.
-        fp.trim_variables -= fp.trim.reduced_jacobian.partialPivLu().solve(res);
-        fp.flight = tp.flight_state(fp.trim_variables);
-        start = fp.response;
-      }
+      correct_trim_on_response(fp, tp, ts, rs, eq, response_eq, pitt_base, par);
       fp.shaft_angles = tp.shaft_angles(fp.trim_variables);
       if (pitt_base && fp.response.converged) warm_moments = tp.steady_pitt_peters_moments();
       if (!fp.response.converged) {
