@@ -222,3 +222,37 @@ TEST(FloquetStability, VacuumExponentsWithSectionGyroscopicCoupling) {
 
 }  // namespace
 }  // namespace imra::solve
+
+namespace imra::solve {
+namespace {
+
+TEST(ModeExponents, ContinuedRowKeepsItsFrequencyBranch) {
+  // The rigid flapping blade at gamma = 12 from mu = 0.8 to 1.0 (validation case rigid_flap_gamma12):
+  // the harmonic content favours 1.152/rev (Im eta = +0.152) at mu = 1.0, the branch continued from
+  // hover is 0.848/rev, the other member's Im eta = -0.152 plus 1. The continued row takes that branch,
+  // and its conjugate in `all` the opposite frequency.
+  const std::complex<double> eta(-0.8437, 0.1523);
+  IdentifiedExponent up, down;
+  up.exponent.exponent = eta, up.exponent.multiplier = std::exp(2 * M_PI * eta);
+  down.exponent.exponent = std::conj(eta), down.exponent.multiplier = std::conj(up.exponent.multiplier);
+  up.damping = down.damping = eta.real();
+  up.frequency = 1.1523, down.frequency = -1.1523;  // as the harmonic content resolves them
+  up.participation = down.participation = {1.0};
+  up.mode = down.mode = 0;
+  std::vector<IdentifiedExponent> all = {up, down};
+  const std::vector<ModeExponent> previous = {row("FLAP1", -0.7884, 0.8675, 1.0)};
+  const auto rows = mode_exponents(all, {"FLAP1"}, &previous);
+  ASSERT_TRUE(rows[0].found);
+  EXPECT_TRUE(rows[0].continued);
+  EXPECT_NEAR(rows[0].frequency, 1.0 - 0.1523, 1e-12);
+  EXPECT_EQ(rows[0].index, 1);
+  EXPECT_NEAR(all[1].frequency, 1.0 - 0.1523, 1e-12);
+  EXPECT_NEAR(all[0].frequency, -(1.0 - 0.1523), 1e-12);
+  // Without a previous point the harmonic content's branch stands.
+  std::vector<IdentifiedExponent> fresh = {up, down};
+  const auto first = mode_exponents(fresh, {"FLAP1"});
+  EXPECT_NEAR(first[0].frequency, 1.1523, 1e-12);
+}
+
+}  // namespace
+}  // namespace imra::solve
