@@ -24,6 +24,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -143,8 +144,11 @@ void bm_transition(benchmark::State& state, Integrator method) {
       solve::OdeOptions o;
       o.relative_tolerance = rtol;
       o.absolute_tolerance = rtol * 1e-2;
+      solve::MagnusOptions mo;
+      if (std::getenv("MAGNUS_ORDER")) mo.order = std::atoi(std::getenv("MAGNUS_ORDER"));
+      if (std::getenv("MAGNUS_INIT")) mo.initial_steps = std::atoi(std::getenv("MAGNUS_INIT"));
       const solve::TransitionHistory h = solve::magnus_transition_history(
-          [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o);
+          [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o, mo);
       phi = h.phi.front();
       steps = h.steps;
     } else {
@@ -154,7 +158,7 @@ void bm_transition(benchmark::State& state, Integrator method) {
   }
   state.counters["modes"] = s.eq->size();
   state.counters[method == Integrator::Magnus ? "magnus_steps" : "cvode_steps"] = static_cast<double>(steps);
-  if (!columns) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
+  if (!columns && !std::getenv("IMRA_BENCH_NO_DPHI")) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
   if (std::getenv("IMRA_BENCH_REFERENCE")) {
     const Eigen::MatrixXd ref = monodromy(s, interp, column_by_column(s), nullptr, 1e-13);
     state.counters["err"] = (phi - ref).cwiseAbs().maxCoeff();
@@ -183,12 +187,15 @@ void bm_response_and_exponents(benchmark::State& state) {
   rest.y = Eigen::MatrixXd::Zero(s.eq->size(), kAzimuths), rest.yd = rest.y, rest.ydd = rest.y;
   solve::StabilityOptions so;
   so.parallel = &par;
+  if (std::getenv("IMRA_BENCH_MAGNUS")) qo.magnus = so.magnus = true;
   double iterations = 0, steps = 0;
   for (auto _ : state) {
     const solve::PeriodicResponse r = solve::quasilinearization(*s.eq, s.flight, rest, qo);
     if (!r.converged) state.SkipWithError("the response did not converge");
     const solve::StabilityResult st = solve::floquet_stability(*s.eq, s.flight, r, so);
     iterations = static_cast<double>(r.history.size());
+    if (std::getenv("IMRA_BENCH_HISTORY"))
+      for (const auto& h : r.history) std::fprintf(stderr, "it %d r %.3e dx %.3e %s\n", h.iteration, h.residual, h.correction, h.note.c_str());
     steps = static_cast<double>(st.steps);
     benchmark::DoNotOptimize(st.modes.data());
   }

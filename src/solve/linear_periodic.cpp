@@ -4,11 +4,12 @@
 
 #include "solve/solver_error.hpp"
 #include "solve/fourier.hpp"
+#include "solve/magnus_transition.hpp"
 
 namespace imra::solve {
 
 LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>& A,
-                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads) {
+                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads, bool magnus) {
   const int N = static_cast<int>(A.size()), n = static_cast<int>(A.front().rows());
   // Augmented system z = (x, 1): z' = [A b; 0 0] z.
   std::vector<Eigen::MatrixXd> Aa(static_cast<size_t>(N), Eigen::MatrixXd::Zero(n + 1, n + 1));
@@ -24,8 +25,8 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   // and not stiff (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
-    h = transition_history([&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, n + 1, times, o,
-                           threads);
+    const PeriodicMatrix Am = [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); };
+    h = magnus ? magnus_transition_history(Am, n + 1, times, o) : transition_history(Am, n + 1, times, o, threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("linear periodic solution: ") + e.what());
   }

@@ -24,8 +24,10 @@ struct LinearPeriodicSolution {
 
 // Throws SolverError if CVODE fails or I - Phi(2 pi) is singular (a multiplier at 1:
 // no unique periodic solution).
+// With `magnus`, [Phi | x_p] comes from the Magnus integrator (solve/magnus_transition.hpp,
+// sixth order, step doubling to the tolerances of `o`) instead of CVODE Adams.
 LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>& A,
                                              const std::vector<Eigen::VectorXd>& b, const OdeOptions& o = {},
-                                             int threads = 2);
+                                             int threads = 2, bool magnus = false);
 
 }  // namespace imra::solve

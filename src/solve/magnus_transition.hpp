@@ -19,6 +19,7 @@ namespace imra::solve {
 struct MagnusOptions {
   int initial_steps = 64;   // steps per period of the first try
   int max_steps = 1 << 16;  // per period; past it a SolverError with the error history
+  int order = 6;            // 6 (three Gauss points) or 4 (two Gauss points)
 };
 
 // Phi(psi_k) at the increasing azimuths `times` (> 0). `o` gives the tolerances. `steps` of the

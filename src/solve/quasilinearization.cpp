@@ -76,7 +76,7 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
         chord->jacobians = lin;
       }
     }
-    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads);
+    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads, o.magnus);
     double dx = 0.0;
     for (int j = 0; j < N; ++j) {
       const Eigen::VectorXd& x = s.x[static_cast<size_t>(j)];

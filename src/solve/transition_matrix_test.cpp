@@ -137,10 +137,10 @@ TEST(ParallelFor, EveryIndexOnceAndFirstErrorRethrown) {
 }
 
 // The Magnus integrator (solve/magnus_transition.hpp): exact for a constant A whatever the step
-// (the oscillator's closed form to round-off), fourth order on a periodic A (halving the step
-// divides the error by about 16), and within its tolerance of the column-by-column Adams
-// integrator at rtol 1e-13 on the periodic chain; a tolerance it cannot reach is reported with
-// its history.
+// (the oscillator's closed form to round-off, at both orders, also where the balancing of the
+// state scales matters), fourth and sixth order on a periodic A (halving the step divides the
+// error by about 16 and 64), and within its tolerance of the column-by-column Adams integrator
+// at rtol 1e-13 on the periodic chain; a tolerance it cannot reach is reported with its history.
 TEST(MagnusTransition, ExactForConstantCoefficients) {
   const double w = 9.3;  // stiff for the step: 64 steps per period, w h = 0.9
   std::vector<double> t;
@@ -148,31 +148,48 @@ TEST(MagnusTransition, ExactForConstantCoefficients) {
   OdeOptions o;
   o.relative_tolerance = 1e-12;
   o.absolute_tolerance = 1e-14;
-  const TransitionHistory h = magnus_transition_history(oscillator(w), 2, t, o);
-  EXPECT_EQ(h.steps, 64 + 128);  // the first doubling already agrees
-  for (size_t k = 0; k < t.size(); ++k) {
-    Eigen::Matrix2d ref;
-    ref << std::cos(w * t[k]), std::sin(w * t[k]) / w, -w * std::sin(w * t[k]), std::cos(w * t[k]);
-    EXPECT_LT((h.phi[k] - ref).cwiseAbs().maxCoeff(), 1e-12) << "t = " << t[k];
+  for (int order : {4, 6}) {
+    const TransitionHistory h = magnus_transition_history(oscillator(w), 2, t, o, {.order = order});
+    EXPECT_EQ(h.steps, 64 + 128);  // the first doubling already agrees
+    for (size_t k = 0; k < t.size(); ++k) {
+      Eigen::Matrix2d ref;
+      ref << std::cos(w * t[k]), std::sin(w * t[k]) / w, -w * std::sin(w * t[k]), std::cos(w * t[k]);
+      EXPECT_LT((h.phi[k] - ref).cwiseAbs().maxCoeff(), 1e-12) << "order " << order << ", t = " << t[k];
+    }
   }
+  // w = 300: A's entries range over w^2 = 9e4 and 1; the balanced exponential keeps the closed
+  // form to round-off relative to each entry's size (|Phi_21| = w, |Phi_12| = 1/w).
+  const double W = 300.0;
+  const TransitionHistory h = magnus_transition_history(oscillator(W), 2, {2 * std::numbers::pi}, o);
+  const double c = std::cos(W * 2 * std::numbers::pi), s = std::sin(W * 2 * std::numbers::pi);
+  EXPECT_NEAR(h.phi[0](0, 0), c, 1e-11);
+  EXPECT_NEAR(h.phi[0](0, 1) * W, s, 1e-11);
+  EXPECT_NEAR(h.phi[0](1, 0) / W, -s, 1e-11);
+  EXPECT_NEAR(h.phi[0](1, 1), c, 1e-11);
 }
 
-TEST(MagnusTransition, FourthOrderAndAgreesWithAdamsOnThePeriodicChain) {
+TEST(MagnusTransition, FourthAndSixthOrderAndAgreesWithAdamsOnThePeriodicChain) {
   OdeOptions tight;
   tight.relative_tolerance = 1e-13;
   tight.absolute_tolerance = 1e-15;
   const std::vector<double> t{0.5 * std::numbers::pi, 2.0 * std::numbers::pi};
   const TransitionHistory ref = transition_history(chain(), 10, t, tight, 2, {.column_blocks = 10, .newton = true});
   // A fixed step count: with a tolerance anything meets, the first doubling (steps / 2 -> steps) is returned.
-  auto fixed = [&](int steps) {
+  auto fixed = [&](int steps, int order) {
     OdeOptions loose;
     loose.relative_tolerance = 1e300;
-    return magnus_transition_history(chain(), 10, t, loose, {.initial_steps = steps / 2, .max_steps = steps}).phi.back();
+    return magnus_transition_history(chain(), 10, t, loose,
+                                     {.initial_steps = steps / 2, .max_steps = steps, .order = order})
+        .phi.back();
   };
-  const double e1 = (fixed(256) - ref.phi.back()).cwiseAbs().maxCoeff();
-  const double e2 = (fixed(512) - ref.phi.back()).cwiseAbs().maxCoeff();
+  const double e1 = (fixed(256, 4) - ref.phi.back()).cwiseAbs().maxCoeff();
+  const double e2 = (fixed(512, 4) - ref.phi.back()).cwiseAbs().maxCoeff();
   EXPECT_GT(e1 / e2, 12.0);
   EXPECT_LT(e1 / e2, 20.0);
+  const double s1 = (fixed(64, 6) - ref.phi.back()).cwiseAbs().maxCoeff();
+  const double s2 = (fixed(128, 6) - ref.phi.back()).cwiseAbs().maxCoeff();
+  EXPECT_GT(s1 / s2, 48.0);
+  EXPECT_LT(s1 / s2, 80.0);
 
   OdeOptions o;
   o.relative_tolerance = 1e-10;
