@@ -13,18 +13,20 @@
 //                              instances, Adams + Newton, 2 threads, rtol 1e-11): the session-4 integrator
 //   BM_TransitionMatrix/<n>    the same in two column blocks (matrix ODEs, Adams + functional
 //                              iteration): today's integrator; counter dphi = max |Phi - Phi_columns|
-//   BM_TransitionMatrixMagnus/<n>  the same by the fourth-order Magnus integrator (solve/magnus_transition,
-//                              step doubling to rtol 1e-11): counter magnus_steps (all tries)
+//   BM_TransitionMatrixMagnus/<n>  the same by the sixth-order Magnus integrator (solve/magnus_transition,
+//                              step doubling to rtol 1e-11, two segments on 2 threads): counter magnus_steps
+//                              (all tries); BM_TransitionMatrixMagnus4/<n> the fourth-order one
 //   BM_ResponseAndExponents/<n>  goal 2 itself: the periodic response by quasilinearization from rest
 //                              (72 azimuths, tolerance 1e-8) and all its Floquet exponents (route AUTO,
-//                              rtol 1e-11), 2 threads; counters ql_iters, cvode_steps
+//                              rtol 1e-11), 2 threads, the default integrator (Magnus); counters ql_iters,
+//                              magnus_steps (Floquet's); BM_ResponseAndExponentsAdams/<n> the same with both
+//                              periodic solves by CVODE Adams (the default before session 8), counter cvode_steps
 // With IMRA_BENCH_REFERENCE set, counter err = max |Phi - Phi_ref|, Phi_ref column by column at rtol 1e-13,
 // phi_max = max |Phi_ref|, deta = max |Lambda - Lambda_ref| / (2 pi |Lambda_ref|) (the exponent error, per rev).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -130,7 +132,7 @@ solve::TransitionLayout column_by_column(const Setup& s) { return {.column_block
 
 enum class Integrator { Columns, Blocks, Magnus };
 
-void bm_transition(benchmark::State& state, Integrator method) {
+void bm_transition(benchmark::State& state, Integrator method, int order = 6) {
   Setup& s = setup(static_cast<int>(state.range(0)));
   if (s.A.empty()) s.A = state_matrices(s);
   const solve::PeriodicInterpolant interp(s.A);
@@ -145,8 +147,7 @@ void bm_transition(benchmark::State& state, Integrator method) {
       o.relative_tolerance = rtol;
       o.absolute_tolerance = rtol * 1e-2;
       solve::MagnusOptions mo;
-      if (std::getenv("MAGNUS_ORDER")) mo.order = std::atoi(std::getenv("MAGNUS_ORDER"));
-      if (std::getenv("MAGNUS_INIT")) mo.initial_steps = std::atoi(std::getenv("MAGNUS_INIT"));
+      mo.order = order;
       const solve::TransitionHistory h = solve::magnus_transition_history(
           [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, 2 * s.eq->size(), {2 * M_PI}, o, mo);
       phi = h.phi.front();
@@ -158,7 +159,7 @@ void bm_transition(benchmark::State& state, Integrator method) {
   }
   state.counters["modes"] = s.eq->size();
   state.counters[method == Integrator::Magnus ? "magnus_steps" : "cvode_steps"] = static_cast<double>(steps);
-  if (!columns && !std::getenv("IMRA_BENCH_NO_DPHI")) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
+  if (!columns) state.counters["dphi"] = (phi - monodromy(s, interp, column_by_column(s), nullptr)).cwiseAbs().maxCoeff();
   if (std::getenv("IMRA_BENCH_REFERENCE")) {
     const Eigen::MatrixXd ref = monodromy(s, interp, column_by_column(s), nullptr, 1e-13);
     state.counters["err"] = (phi - ref).cwiseAbs().maxCoeff();
@@ -174,9 +175,11 @@ void bm_transition(benchmark::State& state, Integrator method) {
 void bm_transition_columns(benchmark::State& state) { bm_transition(state, Integrator::Columns); }
 void bm_transition_blocks(benchmark::State& state) { bm_transition(state, Integrator::Blocks); }
 void bm_transition_magnus(benchmark::State& state) { bm_transition(state, Integrator::Magnus); }
+void bm_transition_magnus4(benchmark::State& state) { bm_transition(state, Integrator::Magnus, 4); }
 
-// Goal 2: response + all exponents at the prescribed controls, from rest.
-void bm_response_and_exponents(benchmark::State& state) {
+// Goal 2: response + all exponents at the prescribed controls, from rest; `magnus` false: both
+// periodic solves by CVODE Adams in column blocks (the default before session 8).
+void bm_response_and_exponents(benchmark::State& state, bool magnus) {
   Setup& s = setup(static_cast<int>(state.range(0)));
   const solve::ParallelEquations par(2);
   solve::QuasilinearizationOptions qo;
@@ -187,27 +190,29 @@ void bm_response_and_exponents(benchmark::State& state) {
   rest.y = Eigen::MatrixXd::Zero(s.eq->size(), kAzimuths), rest.yd = rest.y, rest.ydd = rest.y;
   solve::StabilityOptions so;
   so.parallel = &par;
-  if (std::getenv("IMRA_BENCH_MAGNUS")) qo.magnus = so.magnus = true;
+  qo.magnus = so.magnus = magnus;
   double iterations = 0, steps = 0;
   for (auto _ : state) {
     const solve::PeriodicResponse r = solve::quasilinearization(*s.eq, s.flight, rest, qo);
     if (!r.converged) state.SkipWithError("the response did not converge");
     const solve::StabilityResult st = solve::floquet_stability(*s.eq, s.flight, r, so);
     iterations = static_cast<double>(r.history.size());
-    if (std::getenv("IMRA_BENCH_HISTORY"))
-      for (const auto& h : r.history) std::fprintf(stderr, "it %d r %.3e dx %.3e %s\n", h.iteration, h.residual, h.correction, h.note.c_str());
     steps = static_cast<double>(st.steps);
     benchmark::DoNotOptimize(st.modes.data());
   }
   state.counters["modes"] = s.eq->size();
   state.counters["ql_iters"] = iterations;
-  state.counters["cvode_steps"] = steps;
+  state.counters[magnus ? "magnus_steps" : "cvode_steps"] = steps;
 }
+void bm_response_and_exponents_magnus(benchmark::State& state) { bm_response_and_exponents(state, true); }
+void bm_response_and_exponents_adams(benchmark::State& state) { bm_response_and_exponents(state, false); }
 
 }  // namespace
 }  // namespace imra
 
-BENCHMARK(imra::bm_response_and_exponents)->Name("BM_ResponseAndExponents")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
+BENCHMARK(imra::bm_response_and_exponents_magnus)->Name("BM_ResponseAndExponents")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
+    ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(imra::bm_response_and_exponents_adams)->Name("BM_ResponseAndExponentsAdams")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
     ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(imra::bm_linearization)->Name("BM_Linearization")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond);
 BENCHMARK(imra::bm_state_matrices)->Name("BM_StateMatrices72")->Arg(6)->Arg(9)->Arg(12)->Arg(17)->Unit(benchmark::kMillisecond)->Iterations(3);
@@ -216,5 +221,7 @@ BENCHMARK(imra::bm_transition_columns)->Name("BM_TransitionMatrixColumns")->Arg(
 BENCHMARK(imra::bm_transition_blocks)->Name("BM_TransitionMatrix")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
     ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK(imra::bm_transition_magnus)->Name("BM_TransitionMatrixMagnus")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
+    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(imra::bm_transition_magnus4)->Name("BM_TransitionMatrixMagnus4")->Arg(6)->Arg(9)->Arg(12)->Arg(17)
     ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime()->MeasureProcessCPUTime();
 BENCHMARK_MAIN();

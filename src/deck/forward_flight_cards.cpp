@@ -71,14 +71,14 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "has constant coefficients and the exponents are the eigenvalues of its state matrix A, one "
                "eigenproblem (checked: A at three azimuths must agree to round-off, else the transition matrix is "
                "used and the listing says why; doc/theory/constant-coefficient-exponents.md). ROUTE FLOQUET: always "
-               "the transition matrix. INTEGRATOR ADAMS integrates it by CVODE (Adams, column blocks); MAGNUS by the "
-               "fourth-order Magnus integrator with step doubling to TOL, an independent second method "
-               "(doc/theory/floquet.md, \"Magnus integrator\").",
+               "the transition matrix. INTEGRATOR MAGNUS (the default) integrates it by the sixth-order Magnus "
+               "integrator with step doubling to TOL; ADAMS by CVODE (Adams, column blocks), an independent second "
+               "method (doc/theory/floquet.md, \"Magnus integrator\").",
                CardKind::Data, false, 0,
                {real("TOL", D::None, "Relative tolerance of the transition matrix.").def("1.0e-11").gt(0).le(1e-6),
                 choice("ROUTE", {"AUTO", "FLOQUET"}, "Exponents from eig(A) when time invariant, or always Floquet.")
                     .def("AUTO"),
-                choice("INTEGRATOR", {"ADAMS", "MAGNUS"}, "Transition-matrix integrator.").def("ADAMS")}});
+                choice("INTEGRATOR", {"ADAMS", "MAGNUS"}, "Transition-matrix integrator.").def("MAGNUS")}});
 
   r.push_back({"DYNINF", "Dynamic inflow: Pitt-Peters inflow, steady in the trim, states in the stability analysis.",
                "MODEL PITT adds the three Pitt-Peters inflow states lambda_0, lambda_1c, lambda_1s (fixed frame; Pitt & "

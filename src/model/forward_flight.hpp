@@ -53,7 +53,7 @@ struct StabilitySpec {
   bool requested = false;
   double tolerance = 1e-11;   // CVODE relative tolerance of the transition matrix
   StabilityRoute route = StabilityRoute::Automatic;
-  bool magnus = false;        // the transition matrix by the Magnus integrator instead of CVODE Adams
+  bool magnus = true;         // the transition matrix by the Magnus integrator (else CVODE Adams)
 };
 
 struct AeroSpec {

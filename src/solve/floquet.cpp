@@ -16,7 +16,10 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   // (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
-    h = o.magnus ? magnus_transition_history(A, n, {o.period}, ode) : transition_history(A, n, {o.period}, ode, o.threads);
+    MagnusOptions m;
+    m.threads = o.threads;
+    h = o.magnus ? magnus_transition_history(A, n, {o.period}, ode, m)
+                 : transition_history(A, n, {o.period}, ode, o.threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("Floquet ") + e.what());
   }

@@ -4,12 +4,11 @@
 
 #include "solve/solver_error.hpp"
 #include "solve/fourier.hpp"
-#include "solve/magnus_transition.hpp"
 
 namespace imra::solve {
 
 LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>& A,
-                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads, bool magnus) {
+                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads, const MagnusOptions* magnus) {
   const int N = static_cast<int>(A.size()), n = static_cast<int>(A.front().rows());
   // Augmented system z = (x, 1): z' = [A b; 0 0] z.
   std::vector<Eigen::MatrixXd> Aa(static_cast<size_t>(N), Eigen::MatrixXd::Zero(n + 1, n + 1));
@@ -26,7 +25,13 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   TransitionHistory h;
   try {
     const PeriodicMatrix Am = [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); };
-    h = magnus ? magnus_transition_history(Am, n + 1, times, o) : transition_history(Am, n + 1, times, o, threads);
+    if (magnus) {
+      MagnusOptions m = *magnus;
+      m.threads = threads;
+      h = magnus_transition_history(Am, n + 1, times, o, m);
+    } else {
+      h = transition_history(Am, n + 1, times, o, threads);
+    }
   } catch (const SolverError& e) {
     throw SolverError(std::string("linear periodic solution: ") + e.what());
   }
@@ -47,6 +52,7 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   for (int k = 0; k < N - 1; ++k)
     s.x[static_cast<size_t>(k + 1)] = Phi(k) * x0 + xp(k);
   s.steps = h.steps;
+  s.steps_per_period = h.steps_per_period;
   return s;
 }
 

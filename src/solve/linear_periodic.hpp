@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "solve/magnus_transition.hpp"
 #include "solve/transition_matrix.hpp"
 
 namespace imra::solve {
@@ -20,14 +21,16 @@ struct LinearPeriodicSolution {
   std::vector<Eigen::VectorXd> x;  // at the N sample azimuths
   Eigen::MatrixXd monodromy;       // Phi(2 pi)
   long steps = 0;
+  int steps_per_period = 0;        // Magnus: of the returned result
 };
 
 // Throws SolverError if CVODE fails or I - Phi(2 pi) is singular (a multiplier at 1:
 // no unique periodic solution).
-// With `magnus`, [Phi | x_p] comes from the Magnus integrator (solve/magnus_transition.hpp,
-// sixth order, step doubling to the tolerances of `o`) instead of CVODE Adams.
+// With `magnus`, [Phi | x_p] comes from the Magnus integrator with those options
+// (solve/magnus_transition.hpp: step doubling to the tolerances of `o`; its threads are `threads`)
+// instead of CVODE Adams.
 LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>& A,
                                              const std::vector<Eigen::VectorXd>& b, const OdeOptions& o = {},
-                                             int threads = 2, bool magnus = false);
+                                             int threads = 2, const MagnusOptions* magnus = nullptr);
 
 }  // namespace imra::solve

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "solve/parallel_for.hpp"
 #include "solve/solver_error.hpp"
 
 namespace imra::solve {
@@ -76,16 +77,16 @@ Eigen::VectorXd balancing(Eigen::MatrixXd M) {
   return d;
 }
 
-// Phi at the outputs with `per_period` steps per period, each output interval [t_k-1, t_k]
-// divided into max(1, round(per_period (t_k - t_k-1) / t_last)) equal steps.
-std::vector<Eigen::MatrixXd> march(const PeriodicMatrix& A, int n, const std::vector<double>& times, int per_period,
-                                   int order, const Eigen::VectorXd& d, long& steps) {
+// The propagator from t_start to each output of `times` (increasing, > t_start) with `per_period`
+// steps per `period`, each output interval [t_k-1, t_k] divided into
+// max(1, round(per_period (t_k - t_k-1) / period)) equal steps.
+std::vector<Eigen::MatrixXd> march(const PeriodicMatrix& A, int n, double t_start, const std::vector<double>& times,
+                                   double period, int per_period, int order, const Eigen::VectorXd& d, long& steps) {
   MagnusStep step(order, n);
   Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(n, n), omega(n, n), next(n, n);
   std::vector<Eigen::MatrixXd> out;
   out.reserve(times.size());
-  double t0 = 0.0;
-  const double period = times.back();
+  double t0 = t_start;
   for (double t1 : times) {
     const int m = std::max(1, static_cast<int>(std::lround(per_period * (t1 - t0) / period)));
     const double h = (t1 - t0) / m;
@@ -103,6 +104,41 @@ std::vector<Eigen::MatrixXd> march(const PeriodicMatrix& A, int n, const std::ve
   return out;
 }
 
+// Phi at the outputs, the interval cut in two segments marched concurrently from the identity:
+// [0, s] and [s, t_last] with s the output nearest t_last / 2 (t_last / 2 itself when there is
+// one output), Phi(t) = Phi(t, s) Phi(s) beyond s. The cut depends on the outputs only, never on
+// the thread count, so the numbers are the same for any number of threads.
+std::vector<Eigen::MatrixXd> march_segments(const PeriodicMatrix& A, int n, const std::vector<double>& times,
+                                            int per_period, int order, const Eigen::VectorXd& d, int threads,
+                                            long& steps) {
+  const double period = times.back();
+  std::vector<double> first, second;
+  size_t cut = 0;  // outputs [0, cut) in the first segment
+  double s = 0.5 * period;
+  if (times.size() > 1) {
+    for (size_t k = 0; k + 1 < times.size(); ++k)
+      if (std::abs(times[k] - 0.5 * period) < std::abs(times[cut] - 0.5 * period)) cut = k;
+    s = times[cut];
+    ++cut;
+    first.assign(times.begin(), times.begin() + static_cast<long>(cut));
+  } else {
+    first = {s};
+  }
+  second.assign(times.begin() + static_cast<long>(cut), times.end());
+  std::vector<std::vector<Eigen::MatrixXd>> seg(2);
+  long counted[2] = {0, 0};
+  parallel_for(2, threads, [&](int k) {
+    seg[static_cast<size_t>(k)] = k == 0 ? march(A, n, 0.0, first, period, per_period, order, d, counted[0])
+                                         : march(A, n, s, second, period, per_period, order, d, counted[1]);
+  });
+  steps += counted[0] + counted[1];
+  const Eigen::MatrixXd phi_s = seg[0].back();  // Phi(s)
+  std::vector<Eigen::MatrixXd> out;
+  if (times.size() > 1) out = std::move(seg[0]);
+  for (const Eigen::MatrixXd& p : seg[1]) out.push_back(p * phi_s);
+  return out;
+}
+
 }  // namespace
 
 TransitionHistory magnus_transition_history(const PeriodicMatrix& A, int n, const std::vector<double>& times,
@@ -116,11 +152,11 @@ TransitionHistory magnus_transition_history(const PeriodicMatrix& A, int n, cons
   const Eigen::VectorXd d = balancing(A0);
   TransitionHistory h;
   int per_period = std::max(m.initial_steps, static_cast<int>(times.size()));
-  std::vector<Eigen::MatrixXd> coarse = march(A, n, times, per_period, m.order, d, h.steps);
+  std::vector<Eigen::MatrixXd> coarse = march_segments(A, n, times, per_period, m.order, d, m.threads, h.steps);
   std::string history;
   while (2 * per_period <= m.max_steps) {
     per_period *= 2;
-    std::vector<Eigen::MatrixXd> fine = march(A, n, times, per_period, m.order, d, h.steps);
+    std::vector<Eigen::MatrixXd> fine = march_segments(A, n, times, per_period, m.order, d, m.threads, h.steps);
     // Order p: the error of the finer result is about (fine - coarse) / (2^p - 1).
     double ratio = 0.0;
     for (size_t k = 0; k < times.size(); ++k) {
@@ -130,6 +166,7 @@ TransitionHistory magnus_transition_history(const PeriodicMatrix& A, int n, cons
     history += " " + std::to_string(per_period) + ": " + std::to_string(ratio);
     if (ratio <= 1.0) {
       h.phi = std::move(fine);
+      h.steps_per_period = per_period;
       return h;
     }
     coarse = std::move(fine);

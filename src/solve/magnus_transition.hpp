@@ -6,8 +6,9 @@
 // Exact for constant A whatever the step (hover, any stiffness); for periodic A its error is
 // O(h^4) globally. The step count is not guessed: every output interval gets S equal steps,
 // S is doubled until the Richardson estimate |Phi_2S - Phi_S| / 15 at every output is within
-// rtol |Phi| + atol, and Phi_2S is returned. Serial and free of thread-dependent choices, so the
-// numbers are the same for any thread count.
+// rtol |Phi| + atol, and Phi_2S is returned. The period is cut in two segments (at the output
+// nearest its middle) marched concurrently from the identity and chained; the cut does not depend
+// on the thread count, so neither do the numbers.
 #include <Eigen/Dense>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct MagnusOptions {
   int initial_steps = 64;   // steps per period of the first try
   int max_steps = 1 << 16;  // per period; past it a SolverError with the error history
   int order = 6;            // 6 (three Gauss points) or 4 (two Gauss points)
+  int threads = 2;          // the two segments of the period marched concurrently (same numbers for any count)
 };
 
 // Phi(psi_k) at the increasing azimuths `times` (> 0). `o` gives the tolerances. `steps` of the

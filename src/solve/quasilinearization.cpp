@@ -1,5 +1,6 @@
 #include "solve/quasilinearization.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "solve/linear_periodic.hpp"
@@ -32,6 +33,9 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
   // once Newton has taken over it keeps the solve (and its last linearization is kept for the next).
   bool chord_phase = chord && static_cast<int>(chord->jacobians.size()) == N;
   double previous_r = -1.0;  // max |R| of the previous chord iterate (none yet)
+  // Magnus: each solve starts its step doubling at half the previous solve's step count, so that
+  // it usually takes two tries (that count and its check) instead of the whole doubling from 64.
+  MagnusOptions magnus;
   for (int it = 1; it <= o.max_iterations; ++it) {
     // Converged? The residual alone (evaluate) is far cheaper than the 72 linearizations.
     std::vector<Eigen::VectorXd> res(static_cast<size_t>(N));
@@ -76,7 +80,8 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
         chord->jacobians = lin;
       }
     }
-    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads, o.magnus);
+    const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads, o.magnus ? &magnus : nullptr);
+    magnus.initial_steps = std::max(magnus.initial_steps, s.steps_per_period / 2);
     double dx = 0.0;
     for (int j = 0; j < N; ++j) {
       const Eigen::VectorXd& x = s.x[static_cast<size_t>(j)];

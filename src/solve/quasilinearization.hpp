@@ -18,8 +18,9 @@ struct QuasilinearizationOptions {
   double tolerance = 1e-8;
   int max_iterations = 30;
   double ode_tolerance = 1e-10;
-  // The linear periodic solves' [Phi | x_p] by the Magnus integrator (sixth order) instead of CVODE Adams.
-  bool magnus = false;
+  // The linear periodic solves' [Phi | x_p] by the Magnus integrator (sixth order; doc/theory/floquet.md,
+  // "Magnus integrator"), or (false) by CVODE Adams in column blocks.
+  bool magnus = true;
   // Threads of the azimuth loops and of the transition-matrix columns (null: one thread for
   // the loops, two for the columns, as before).
   const ParallelEquations* parallel = nullptr;

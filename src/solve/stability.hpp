@@ -62,7 +62,7 @@ using model::StabilityRoute;
 struct StabilityOptions {
   double relative_tolerance = 1e-11;  // CVODE, transition matrix
   StabilityRoute route = StabilityRoute::Automatic;
-  bool magnus = false;  // transition matrix by the Magnus integrator (solve/magnus_transition.hpp)
+  bool magnus = true;  // transition matrix by the Magnus integrator (solve/magnus_transition.hpp), else CVODE Adams
   // Threads of the linearizations and of the transition-matrix columns (null: one thread
   // for the linearizations, two for the columns).
   const ParallelEquations* parallel = nullptr;

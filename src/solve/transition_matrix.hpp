@@ -23,7 +23,8 @@ using PeriodicMatrix = std::function<void(double psi, Eigen::MatrixXd& A)>;
 
 struct TransitionHistory {
   std::vector<Eigen::MatrixXd> phi;  // Phi at each requested azimuth
-  long steps = 0;                    // CVODE steps, all blocks
+  long steps = 0;                    // CVODE steps, all blocks (Magnus: steps of all tries)
+  int steps_per_period = 0;          // Magnus: the steps per period of the returned result
 };
 
 // Column blocks of the transition matrix: two (one per core of the reference machine),
