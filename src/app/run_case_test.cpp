@@ -203,7 +203,7 @@ TEST(RunCase, ThreadCountDoesNotChangeTheResults) {
   for (const auto& f : files) EXPECT_EQ(slurp(d / "1" / f), slurp(d / "2" / f)) << f;
   const std::string listing = slurp(d / "1" / "threads.out");
   EXPECT_NE(listing.find("eigenvalues of the constant A"), std::string::npos);
-  EXPECT_NE(listing.find("CVODE steps; not axisymmetric"), std::string::npos);
+  EXPECT_NE(listing.find("Magnus steps, all step doublings; not axisymmetric"), std::string::npos);
 }
 
 }  // namespace imra::app

@@ -65,7 +65,7 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
 
   r.push_back({"FLOQUET", "Floquet stability of the periodic response.",
                "The blade equations linearized about the periodic response, the transition matrix over one "
-               "revolution by CVODE at relative tolerance TOL, and the characteristic exponents eta = ln(Lambda) / "
+               "revolution at relative tolerance TOL, and the characteristic exponents eta = ln(Lambda) / "
                "(2 pi) per rev, each identified with a mode of the basis (doc/theory/floquet.md). ROUTE AUTO: in an "
                "axisymmetric condition (MU = 0, no cyclic pitch, no first-harmonic inflow) the linearized system "
                "has constant coefficients and the exponents are the eigenvalues of its state matrix A, one "

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "solve/magnus_transition.hpp"
 
@@ -37,10 +38,14 @@ std::vector<CharacteristicExponent> characteristic_exponents(const Eigen::Matrix
   Eigen::EigenSolver<Eigen::MatrixXd> es(phi);
   if (es.info() != Eigen::Success) throw SolverError("Floquet: eigenvalues of the transition matrix failed");
   std::vector<CharacteristicExponent> out;
+  // A multiplier below the round-off of Phi's eigenvalues (eps max |Phi|) is not resolved; its
+  // exponent is taken at that floor (a lower bound of the damping: about -5.7/rev for |Phi| ~ 1),
+  // not at -inf for an exact zero (doc/theory/floquet.md, "Numerics").
+  const double floor = std::numeric_limits<double>::epsilon() * phi.cwiseAbs().maxCoeff();
   for (Eigen::Index k = 0; k < es.eigenvalues().size(); ++k) {
     CharacteristicExponent c;
     c.multiplier = es.eigenvalues()[k];
-    c.exponent = std::log(c.multiplier) / period;
+    c.exponent = std::complex<double>(std::log(std::max(std::abs(c.multiplier), floor)), std::arg(c.multiplier)) / period;
     c.eigenvector = es.eigenvectors().col(k);
     out.push_back(c);
   }

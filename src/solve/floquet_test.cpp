@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -121,6 +122,23 @@ TEST(Floquet, ModeIdentificationResolvesFrequencies) {
     EXPECT_NEAR(std::abs(id.frequency), w[k] * std::sqrt(1 - zeta[k] * zeta[k]), 1e-8) << k;
   }
   for (int k = 0; k < n; ++k) EXPECT_EQ(count[k], 2) << "mode " << k << " gets a conjugate pair";
+}
+
+// A multiplier that is exactly zero (a state decaying by exp(-1000) or more in a revolution, as the
+// Magnus exponential returns it) has a finite exponent at the round-off floor eps max |Phi|, and the
+// resolved ones are untouched.
+TEST(Floquet, UnresolvedMultiplierHasTheRoundOffFloor) {
+  Eigen::MatrixXd phi = Eigen::MatrixXd::Zero(3, 3);
+  phi(0, 0) = 0.5, phi(1, 1) = 0.0, phi(2, 2) = -0.25;
+  const std::vector<CharacteristicExponent> e = characteristic_exponents(phi);
+  ASSERT_EQ(e.size(), 3u);
+  const double T = 2 * std::numbers::pi;
+  EXPECT_NEAR(e[0].exponent.real(), std::log(0.5) / T, 1e-15);
+  EXPECT_NEAR(e[1].exponent.real(), std::log(0.25) / T, 1e-15);
+  EXPECT_NEAR(e[1].exponent.imag(), 0.5, 1e-15);  // a negative multiplier: half a cycle per rev
+  EXPECT_TRUE(std::isfinite(e[2].exponent.real()));
+  EXPECT_NEAR(e[2].exponent.real(), std::log(std::numeric_limits<double>::epsilon() * 0.5) / T, 1e-12);
+  EXPECT_EQ(e[2].multiplier, std::complex<double>(0.0));
 }
 
 TEST(Floquet, ResolveFrequency) {

@@ -63,9 +63,9 @@ Eigen::VectorXd balancing(Eigen::MatrixXd M) {
     bool changed = false;
     for (int i = 0; i < n; ++i) {
       const double c = M.col(i).cwiseAbs().sum() - std::abs(M(i, i)), r = M.row(i).cwiseAbs().sum() - std::abs(M(i, i));
-      if (c == 0.0 || r == 0.0) continue;
-      const double f = std::exp2(std::round(0.5 * std::log2(r / c)));
-      if (c * f + r / f < 0.95 * (c + r)) {
+      if (!(c > 1e-150 && r > 1e-150)) continue;  // a decoupled state (or nearly): leave it
+      const double f = std::exp2(std::clamp(std::round(0.5 * std::log2(r / c)), -32.0, 32.0));
+      if (c * f + r / f < 0.95 * (c + r) && std::abs(std::log2(d[i] * f)) <= 256.0) {
         d[i] *= f;
         M.col(i) *= f;
         M.row(i) /= f;
