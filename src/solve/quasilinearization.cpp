@@ -80,6 +80,8 @@ PeriodicResponse quasilinearization(const BladeEquations& eq, const FlightState&
         chord->jacobians = lin;
       }
     }
+    ode.relative_tolerance = std::clamp(o.forcing * max_r, o.ode_tolerance, std::max(o.ode_tolerance, 1e-6));
+    ode.absolute_tolerance = 1e-3 * ode.relative_tolerance;
     const LinearPeriodicSolution s = solve_linear_periodic(A, b, ode, column_threads, o.magnus ? &magnus : nullptr);
     magnus.initial_steps = std::max(magnus.initial_steps, s.steps_per_period / 2);
     double dx = 0.0;

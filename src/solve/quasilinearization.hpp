@@ -18,6 +18,10 @@ struct QuasilinearizationOptions {
   double tolerance = 1e-8;
   int max_iterations = 30;
   double ode_tolerance = 1e-10;
+  // Inexact Newton (doc/theory/periodic-response.md, "Inexact linear solves"): the linear periodic
+  // solve of an iterate with max |R| = r at relative tolerance clamp(forcing r, ode_tolerance, 1e-6);
+  // 0: always ode_tolerance.
+  double forcing = 1e-4;
   // The linear periodic solves' [Phi | x_p] by the Magnus integrator (sixth order; doc/theory/floquet.md,
   // "Magnus integrator"), or (false) by CVODE Adams in column blocks.
   bool magnus = true;
