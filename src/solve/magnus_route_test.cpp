@@ -12,11 +12,11 @@
 #include <complex>
 #include <limits>
 
-#include "aero/dynamic_inflow.hpp"
 #include "solve/fourier.hpp"
 #include "solve/periodic_response.hpp"
 #include "solve/quasilinearization.hpp"
 #include "solve/stability.hpp"
+#include "solve/extra_states_check.hpp"
 #include "solve/test_blade.hpp"
 
 namespace imra::solve {
@@ -31,21 +31,6 @@ BladeEquations blade(const test::Blade& b, model::StructuralPath path, bool infl
   ao.inflow_states = inflow_states;
   ao.airfoil_states = airfoil_states;
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, ao);
-}
-
-// mu = 0.3 with cyclic pitch, Drees inflow and the inflow-state equations of the same flow.
-FlightState flight(const test::Blade& b) {
-  FlightState f;
-  f.controls = {0.15, 0.02, -0.05};
-  f.stream.mu_x = 0.3;
-  f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
-  const aero::PittPeters p = aero::pitt_peters({0.3, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
-  f.inflow_states.reference = Eigen::Vector3d(0.005, 0.0002, -0.0001);
-  f.inflow_states.thrust_weight = b.rotor.n_blades;
-  f.inflow_states.moment_weight = b.rotor.n_blades;
-  return f;
 }
 
 PeriodicResponse rest(int n, int extra, int azimuths) {
@@ -116,27 +101,22 @@ double compare_exponents(const BladeEquations& eq, const FlightState& f, const P
 
 }  // namespace
 
-TEST(MagnusRoute, ExplicitBladeResponseAndExponents) {
+TEST(MagnusRoute, ExplicitAndFullyImplicitBladeResponseAndExponents) {
   const test::Blade b = test::baseline();
-  const FlightState f = flight(b);
-  const BladeEquations eq = blade(b, model::StructuralPath::Explicit, false, 0);
-  const PeriodicResponse r = compare_responses(eq, f);
-  compare_exponents(eq, f, r);
-}
-
-TEST(MagnusRoute, FullyImplicitBladeResponseAndExponents) {
-  const test::Blade b = test::baseline();
-  const FlightState f = flight(b);
-  const BladeEquations eq = blade(b, model::StructuralPath::FullyImplicit, false, 0);
-  const PeriodicResponse r = compare_responses(eq, f);
-  compare_exponents(eq, f, r);
+  const FlightState f = test::flight_with_inflow_equations(b, 0.3);
+  for (model::StructuralPath path : {model::StructuralPath::Explicit, model::StructuralPath::FullyImplicit}) {
+    SCOPED_TRACE(path == model::StructuralPath::Explicit ? "explicit" : "fully implicit");
+    const BladeEquations eq = blade(b, path, false, 0);
+    const PeriodicResponse r = compare_responses(eq, f);
+    compare_exponents(eq, f, r);
+  }
 }
 
 // The extra states enter the stability analysis only (the response is that of the blade without
 // them, as in the forward-flight analysis): A(psi) about that response with the states at zero.
 TEST(MagnusRoute, ExponentsWithInflowAndAirfoilStates) {
   const test::Blade b = test::baseline();
-  const FlightState f = flight(b);
+  const FlightState f = test::flight_with_inflow_equations(b, 0.3);
   const PeriodicResponse r = compare_responses(blade(b, model::StructuralPath::Explicit, false, 0), f);
   for (const auto& [inflow, airfoil] : {std::pair{true, 0}, std::pair{false, 4}, std::pair{true, 4}}) {
     const BladeEquations eq = blade(b, model::StructuralPath::Explicit, inflow, airfoil);
