@@ -8,7 +8,7 @@
 namespace imra::solve {
 
 LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>& A,
-                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads) {
+                                             const std::vector<Eigen::VectorXd>& b, const OdeOptions& o, int threads, const MagnusOptions* magnus) {
   const int N = static_cast<int>(A.size()), n = static_cast<int>(A.front().rows());
   // Augmented system z = (x, 1): z' = [A b; 0 0] z.
   std::vector<Eigen::MatrixXd> Aa(static_cast<size_t>(N), Eigen::MatrixXd::Zero(n + 1, n + 1));
@@ -24,8 +24,14 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   // and not stiff (doc/theory/floquet.md, "Integrator").
   TransitionHistory h;
   try {
-    h = transition_history([&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); }, n + 1, times, o,
-                           threads);
+    const PeriodicMatrix Am = [&interp](double t, Eigen::MatrixXd& M) { interp.evaluate(t, M); };
+    if (magnus) {
+      MagnusOptions m = *magnus;
+      m.threads = threads;
+      h = magnus_transition_history(Am, n + 1, times, o, m);
+    } else {
+      h = transition_history(Am, n + 1, times, o, threads);
+    }
   } catch (const SolverError& e) {
     throw SolverError(std::string("linear periodic solution: ") + e.what());
   }
@@ -46,6 +52,7 @@ LinearPeriodicSolution solve_linear_periodic(const std::vector<Eigen::MatrixXd>&
   for (int k = 0; k < N - 1; ++k)
     s.x[static_cast<size_t>(k + 1)] = Phi(k) * x0 + xp(k);
   s.steps = h.steps;
+  s.steps_per_period = h.steps_per_period;
   return s;
 }
 
