@@ -22,6 +22,7 @@ TransitionMatrix transition_matrix(const PeriodicMatrix& A, int n, const Transit
   try {
     MagnusOptions m;
     m.threads = o.threads;
+    m.check_last_only = true;  // Phi(T) to the tolerance; the samples for the Floquet modes' harmonics
     h = o.magnus ? magnus_transition_history(A, n, times, ode, m) : transition_history(A, n, times, ode, o.threads);
   } catch (const SolverError& e) {
     throw SolverError(std::string("Floquet ") + e.what());

@@ -159,7 +159,7 @@ TransitionHistory magnus_transition_history(const PeriodicMatrix& A, int n, cons
     std::vector<Eigen::MatrixXd> fine = march_segments(A, n, times, per_period, m.order, d, m.threads, h.steps);
     // Order p: the error of the finer result is about (fine - coarse) / (2^p - 1).
     double ratio = 0.0;
-    for (size_t k = 0; k < times.size(); ++k) {
+    for (size_t k = m.check_last_only ? times.size() - 1 : 0; k < times.size(); ++k) {
       const double scale = o.relative_tolerance * fine[k].cwiseAbs().maxCoeff() + o.absolute_tolerance;
       ratio = std::max(ratio, (fine[k] - coarse[k]).cwiseAbs().maxCoeff() / richardson / scale);
     }

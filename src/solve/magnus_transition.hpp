@@ -22,6 +22,9 @@ struct MagnusOptions {
   int max_steps = 1 << 16;  // per period; past it a SolverError with the error history
   int order = 6;            // 6 (three Gauss points) or 4 (two Gauss points)
   int threads = 2;          // the two segments of the period marched concurrently (same numbers for any count)
+  // The error estimate of the step doubling on the last output only (the others are samples, e.g.
+  // of the Floquet modes' harmonic content, solve/floquet_modes.hpp); false: on every output.
+  bool check_last_only = false;
 };
 
 // Phi(psi_k) at the increasing azimuths `times` (> 0). `o` gives the tolerances. `steps` of the
