@@ -4,6 +4,8 @@
 #include <complex>
 #include <stdexcept>
 
+#include "solve/exponent_labels.hpp"
+
 namespace imra::solve {
 
 StateWeights blade_state_weights(const std::vector<double>& omega, int extra) {
@@ -59,8 +61,7 @@ FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const s
   out.harmonic = h0 + static_cast<int>(j);
   if (samples.empty() && c.exact_frequency) out.harmonic = static_cast<int>(std::lround(*c.exact_frequency - c.exponent.imag()));
   out.frequency = c.exponent.imag() + out.harmonic;
-  const bool real = std::abs(c.multiplier.imag()) <= 1e-12 * std::abs(c.multiplier);
-  if (real) out.frequency = std::abs(out.frequency);  // a real solution's harmonics come in +- pairs
+  if (is_real_multiplier(c)) out.frequency = std::abs(out.frequency);  // a real solution's harmonics come in +- pairs
   return out;
 }
 
