@@ -112,4 +112,19 @@ Eigen::Vector2d steady_pitt_peters_harmonics(double mu, double mu_z, double l0, 
   return {2.0 * s.k * (l0 + s.k * cc / s.V) + 4.0 * s.c / (1.0 + s.c) * cc / s.V, 4.0 / (1.0 + s.c) * cs / s.V};
 }
 
+// doc/theory/dynamic-inflow.md, "The model as a finite-state inflow": lambda_0 + lambda_1c r cos psi +
+// lambda_1s r sin psi with the drives C_T = sum int f dr, C_c = sum int f r cos psi dr, C_s (sin).
+FiniteStateInflow pitt_peters_states(const PittPeters& p) {
+  FiniteStateInflow m;
+  const std::vector<std::string> l = pitt_peters_labels();
+  m.states = {{0, false, {1.0}, {1.0}, l[0]}, {1, false, {0.0, 1.0}, {0.0, 1.0}, l[1]},
+              {1, true, {0.0, 1.0}, {0.0, 1.0}, l[2]}};
+  m.apparent_mass = p.M;
+  m.gain_inverse = p.L_inverse;
+  m.hub_loads_drive = true;
+  return m;
+}
+
+std::vector<std::string> pitt_peters_labels() { return {"INFL0", "INFL1C", "INFL1S"}; }
+
 }  // namespace imra::aero

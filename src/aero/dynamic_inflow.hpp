@@ -19,7 +19,10 @@
 // thrust row. (doc/theory/dynamic-inflow.md)
 #include <Eigen/Dense>
 #include <complex>
+#include <string>
 #include <vector>
+
+#include "aero/finite_state_inflow.hpp"
 
 namespace imra::aero {
 
@@ -76,19 +79,28 @@ SteadyInflow steady_pitt_peters(double mu, double mu_z, const Eigen::Vector3d& l
 double steady_pitt_peters_thrust_residual(double mu, double mu_z, double lambda_0, double C_T, double C_c);
 Eigen::Vector2d steady_pitt_peters_harmonics(double mu, double mu_z, double lambda_0, double C_c, double C_s);
 
+// Pitt–Peters as a finite-state model (aero/finite_state_inflow.hpp): the states
+// (lambda_0, lambda_1c, lambda_1s) = INFL0, INFL1C, INFL1S with shapes and drives (1, r, r) and the
+// model's M and L^-1.
+FiniteStateInflow pitt_peters_states(const PittPeters& p);
+std::vector<std::string> pitt_peters_labels();  // INFL0, INFL1C, INFL1S
+
 // The inflow states of the blade equations (solve/blade_equations.hpp, the extra-state block):
-// perturbations of (lambda_0, lambda_1c, lambda_1s) about the trim's inflow, with
-//   M w' + L^-1 w = C(psi) - C_ref,
-// the rotor loads C closed from the one blade's aerodynamic thrust T and flap moment m about the
-// hub at its azimuth psi (per rho pi R^2 (Omega R)^2 and rho pi R^3 (Omega R)^2):
-//   C = (k_T T, k_M m cos psi, k_M m sin psi)
+// perturbations a of a finite-state model (Pitt–Peters, Peters–He) about the trim's inflow, with
+//   M a' + L^-1 a = tau(psi) - tau_ref,
+// tau closed from the one blade's aerodynamic thrust per unit span f(r) at its azimuth psi (per
+// rho pi R^3 (Omega R)^2):
+//   tau_j = k_j int_0^1 f(r) w_j(r) t_j(psi) dr,  k_j = k_T for m_j = 0, k_M for m_j > 0
 // (doc/theory/dynamic-inflow.md, "Closing the single-blade problem").
 struct InflowStateEquations {
-  Eigen::Matrix3d apparent_mass = Eigen::Matrix3d::Zero();  // M (zero: not set)
-  Eigen::Matrix3d gain_inverse = Eigen::Matrix3d::Zero();   // L^-1
-  Eigen::Vector3d reference = Eigen::Vector3d::Zero();      // C_ref: the rotor loads of the response
-  double thrust_weight = 0.0, moment_weight = 0.0;          // k_T, k_M
-  bool set() const { return apparent_mass(0, 0) > 0.0; }
+  FiniteStateInflow model;                     // states, M, L^-1 (no states: not set)
+  Eigen::VectorXd reference;                   // tau_ref: the closure's mean drive over the response
+  double thrust_weight = 0.0, moment_weight = 0.0;  // k_T, k_M
+  bool set() const { return model.size() > 0; }
+  int size() const { return model.size(); }
+  Eigen::VectorXd drive_reference() const {  // tau_ref (none given: zero)
+    return reference.size() ? reference : Eigen::VectorXd::Zero(size());
+  }
 };
 
 }  // namespace imra::aero

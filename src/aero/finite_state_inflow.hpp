@@ -39,7 +39,16 @@ struct FiniteStateInflow {
   std::vector<InflowStateShape> states;
   Eigen::MatrixXd apparent_mass;  // M, K x K
   Eigen::MatrixXd gain_inverse;   // L^-1, K x K
+  // true: tau from the blade's hub loads, thrust and aerodynamic hub moments (Pitt–Peters, whose drive
+  // is the rotor's thrust and pitch and roll moments); false: the strip drive (3) with each strip's thrust
+  // at its deformed position in the hub plane (Peters–He, whose drive is the disk's pressure).
+  bool hub_loads_drive = false;
   int size() const { return static_cast<int>(states.size()); }
+  std::vector<std::string> labels() const {
+    std::vector<std::string> l;
+    for (const InflowStateShape& s : states) l.push_back(s.label);
+    return l;
+  }
 };
 
 }  // namespace imra::aero

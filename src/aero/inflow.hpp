@@ -10,30 +10,65 @@
 // and the induced part of lambda(r, psi) that the aerodynamic operator evaluates
 // at every chord point, and the momentum equation that the trim closes.
 // (doc/theory/inflow.md)
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "aero/finite_state_inflow.hpp"
 #include "model/rotor_model.hpp"
 
 namespace imra::aero {
 
 // Inflow through the disk, positive down, per Omega R:
 //   lambda(r, psi) = lambda_free + lambda_induced (1 + kx r cos psi + ky r sin psi)
-//                    + d0 + d1c r cos psi + d1s r sin psi
-// (uniform when kx = ky = 0, Drees' linear distribution with drees_coefficients; d0, d1c, d1s:
-// the dynamic-inflow states of aero/dynamic_inflow.hpp, zero without them).
+//                    + sum_j a_j phi_j(r) t_j(psi)
+// (uniform when kx = ky = 0, Drees' linear distribution with drees_coefficients; a_j: the states of a
+// finite-state inflow model, Pitt–Peters or Peters–He, with their shapes, aero/finite_state_inflow.hpp;
+// none without them).
 struct Inflow {
   double lambda_free = 0.0;     // from the free stream through the disk (mu tan alpha_s)
   double lambda_induced = 0.0;  // mean induced inflow lambda_i
   double kx = 0.0, ky = 0.0;    // Drees' first-harmonic weights
-  double d0 = 0.0, d1c = 0.0, d1s = 0.0;  // dynamic-inflow states (lambda_0, lambda_1c, lambda_1s perturbations)
+  // The finite-state inflow's distribution sum_j a_j phi_j(r) t_j(psi) collected by harmonic,
+  // sum_m (C_m(r) cos m psi + S_m(r) sin m psi), C_m and S_m polynomials in r (coefficients of r^k);
+  // empty: no states, or all at rest (set_state_inflow).
+  std::vector<std::vector<double>> state_cos, state_sin;
 
   // lambda at radial position r (any scalar type: double, AD jets), psi given by its cosine and sine.
   template <typename T>
   T at(const T& r, const T& cos_psi, const T& sin_psi) const {
     const T base = T(lambda_free) + lambda_induced * (T(1.0) + kx * r * cos_psi + ky * r * sin_psi);
-    if (d0 == 0.0 && d1c == 0.0 && d1s == 0.0) return base;  // the same bits as without the states
-    return base + T(d0) + r * (d1c * cos_psi + d1s * sin_psi);
+    if (state_cos.empty()) return base;  // the same bits as without the states
+    return base + state_inflow(r, cos_psi, sin_psi);
+  }
+  // sum_m (C_m(r) cos m psi + S_m(r) sin m psi), cos(m psi) and sin(m psi) from cos psi and sin psi by
+  // the recurrences c_(m+1) = 2 c c_m - c_(m-1), s_(m+1) = 2 c s_m - s_(m-1).
+  template <typename T>
+  T state_inflow(const T& r, const T& cos_psi, const T& sin_psi) const {
+    T sum = evaluate_polynomial(state_cos[0], r);
+    T c0 = T(1.0), s0 = T(0.0), c1 = cos_psi, s1 = sin_psi;
+    for (std::size_t m = 1; m < state_cos.size(); ++m) {
+      sum = sum + evaluate_polynomial(state_cos[m], r) * c1 + evaluate_polynomial(state_sin[m], r) * s1;
+      const T c2 = 2.0 * cos_psi * c1 - c0, s2 = 2.0 * cos_psi * s1 - s0;
+      c0 = c1, s0 = s1, c1 = c2, s1 = s2;
+    }
+    return sum;
+  }
+  // The distribution of the states a (one per shape): C_m = sum over the cosine states of harmonic m of
+  // a_j phi_j, S_m likewise; all a zero: none (the same bits as without the states).
+  void set_state_inflow(const std::vector<InflowStateShape>& shapes, const double* a) {
+    state_cos.clear(), state_sin.clear();
+    bool any = false;
+    for (std::size_t j = 0; j < shapes.size(); ++j) any = any || a[j] != 0.0;
+    if (!any) return;
+    std::size_t top = 0;
+    for (const InflowStateShape& s : shapes) top = std::max(top, static_cast<std::size_t>(s.harmonic));
+    state_cos.assign(top + 1, {}), state_sin.assign(top + 1, {});
+    for (std::size_t j = 0; j < shapes.size(); ++j) {
+      std::vector<double>& p = (shapes[j].sine ? state_sin : state_cos)[static_cast<std::size_t>(shapes[j].harmonic)];
+      if (p.size() < shapes[j].shape.size()) p.resize(shapes[j].shape.size(), 0.0);
+      for (std::size_t k = 0; k < shapes[j].shape.size(); ++k) p[k] += a[j] * shapes[j].shape[k];
+    }
   }
   double total() const { return lambda_free + lambda_induced; }
   // Glauert's momentum equation for the mean induced inflow, as a residual:

@@ -174,13 +174,20 @@ template <typename A> void fields(A& a, VibratoryHubLoads& h) {
       a(h.scale);
 }
 template <typename A> void fields(A& a, model::DynamicInflowSpec& s) {
-  a(s.model), a(s.closure), a(s.mass_scale), a(s.steady_base), a(s.rotor);
+  a(s.model), a(s.closure), a(s.mass_scale), a(s.harmonics), a(s.highest_power), a(s.steady_base), a(s.rotor);
 }
 template <typename A> void fields(A& a, aero::PittPeters& m) {
   a(m.flow.mu), a(m.flow.lambda), a(m.flow.lambda_i), a(m.chi), a(m.VT), a(m.V), a(m.M), a(m.L), a(m.L_inverse);
 }
+template <typename A> void fields(A& a, aero::InflowStateShape& s) {
+  a(s.harmonic), a(s.sine), a(s.shape), a(s.drive), a(s.label);
+}
+template <typename A> void fields(A& a, aero::FiniteStateInflow& m) {
+  a(m.states), a(m.apparent_mass), a(m.gain_inverse), a(m.hub_loads_drive);
+}
 template <typename A> void fields(A& a, aero::InflowStateEquations& e) {
-  a(e.apparent_mass), a(e.gain_inverse), a(e.reference), a(e.thrust_weight), a(e.moment_weight);
+  fields(a, e.model);
+  a(e.reference), a(e.thrust_weight), a(e.moment_weight);
 }
 template <typename A> void fields(A& a, DynamicInflowPoint::Harmonic& h) { a(h.order), a(h.loads), a(h.states); }
 template <typename A> void fields(A& a, DynamicInflowPoint& d) {

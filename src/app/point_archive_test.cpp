@@ -66,7 +66,9 @@ TEST(PointArchive, OptionalResultsTravel) {
   d.spec.model = model::DynamicInflowModel::PittPeters, d.spec.closure = model::InflowClosure::Collective;
   d.spec.steady_base = false, d.spec.rotor = true, d.spec.mass_scale = 0.5;
   d.model = aero::pitt_peters({0.2, 0.03, 0.02});
-  d.equations.reference = {1e-3, 2e-5, -3e-5}, d.equations.thrust_weight = 4;
+  d.equations.model = aero::pitt_peters_states(d.model);
+  d.equations.reference = Eigen::Vector3d(1e-3, 2e-5, -3e-5), d.equations.thrust_weight = 4;
+  d.spec.harmonics = 3, d.spec.highest_power = 5;
   d.mean_loads = {5e-3, 1e-6, 2e-6}, d.trim_states = {0.02, 0.01, 0.0}, d.steady_states = {0.021, 0.011, 1e-4};
   a.inflow = d;
   solve::RotorInflowStability r;

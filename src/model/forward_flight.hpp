@@ -88,12 +88,15 @@ struct HubLoadsSpec {
 //   Coincident (k_T, k_M) = (N, N):    N blades at the reference blade's azimuth (a one-bladed rotor of N times the loads);
 //   Collective (N, 0):                 the collective mode group (all blades alike; exact in hover);
 //   Cyclic     (0, N / 2):             the cyclic mode group (exact in the quasi-static hover limit).
-enum class DynamicInflowModel { None, PittPeters };
+enum class DynamicInflowModel { None, PittPeters, PetersHe };
 enum class InflowClosure { Coincident, Collective, Cyclic };
 struct DynamicInflowSpec {
   DynamicInflowModel model = DynamicInflowModel::None;
   InflowClosure closure = InflowClosure::Cyclic;
-  double mass_scale = 1.0;  // factor on the apparent mass M (1: Pitt–Peters; small: the quasi-static limit)
+  double mass_scale = 1.0;  // factor on the apparent mass M (1: the model's; small: the quasi-static limit)
+  // Peters–He (MODEL PETERS): the highest harmonic and the highest power of r of the shapes
+  // (aero/peters_he.hpp, doc/theory/peters-he-inflow.md).
+  int harmonics = 2, highest_power = 3;
   // BASE PITT (true): the trim and the response fly on the steady Pitt–Peters inflow of the rotor's mean
   // aerodynamic loads, so the steady part of the inflow states is the trim's inflow; BASE MOMENT: on the
   // TRIM card's momentum inflow (UNIFORM or DREES), the states perturbations about it.

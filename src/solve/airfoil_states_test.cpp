@@ -21,7 +21,7 @@ BladeEquations with_states(const test::Blade& b, int stations, bool inflow = fal
   so.jacobian = jacobian;
   AeroOptions ao;
   ao.airfoil_states = stations;
-  ao.inflow_states = inflow;
+  if (inflow) ao.inflow_states = aero::pitt_peters_labels();
   ao.table = table;
   ao.tip_mach = tip_mach;
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, ao);

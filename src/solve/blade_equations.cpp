@@ -96,7 +96,7 @@ BladeEquations::BladeEquations(const model::RotorModel& rotor, const fem::ModalS
         "the forward-flight equations are built for the inextensional blade (STRUCT TENSION FORCE); "
         "TENSION AXIAL is available for modes and statics only");
   if (n_ == 0) throw std::invalid_argument("the modal basis is empty");
-  inflow_states_ = aero.inflow_states;
+  inflow_labels_ = aero.inflow_states;
   reference_pass_ = aero.reference_local_pass;
   airfoil_.linear = rotor.airfoil;
   airfoil_.table = aero.table;
@@ -349,9 +349,14 @@ IMRA_FLATTEN void BladeEquations::point_jacobian(const LoadPoint& p, const Local
 // loads sum_p w_p (f_p, m_p).
 void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                                        const Eigen::VectorXd& ydd, double psi, const FlightState& f,
-                                       Eigen::VectorXd& Q, double* hub) const {
+                                       Eigen::VectorXd& Q, double* hub, Eigen::VectorXd* drive) const {
   Q = Eigen::VectorXd::Zero(n_);
   for (int i = 0; i < 6; ++i) hub[i] = 0.0;
+  const bool strip = drive && !inflow_model(f).hub_loads_drive;
+  const int K = drive ? f.inflow_states.size() : 0;
+  if (drive) *drive = Eigen::VectorXd::Zero(K);
+  Eigen::VectorXd c(K);
+  Eigen::MatrixXd dc(K, 3);
   LocalState s;
   std::array<ad::TimeJet<double>, inertia::kLocalVariables> z;
   double out[kPointOutputs];
@@ -366,7 +371,64 @@ void BladeEquations::generalized_loads(const Eigen::VectorXd& y, const Eigen::Ve
       Q[m] += p.weight * q;
     }
     for (int i = 0; i < 6; ++i) hub[i] += p.weight * out[6 + i];
+    if (strip) {
+      strip_drive(p, s.z, psi, f, c, dc);
+      *drive += (p.weight * out[8]) * c;
+    }
   }
+  if (drive && !strip) *drive = hub_loads_drive(hub, psi, f);
+}
+
+const aero::FiniteStateInflow& BladeEquations::inflow_model(const FlightState& f) const {
+  if (!f.inflow_states.set())
+    throw std::invalid_argument("BladeEquations: the blade carries inflow states but the flight state has no "
+                                "inflow-state equations (FlightState::inflow_states)");
+  return f.inflow_states.model;
+}
+
+// doc/theory/dynamic-inflow.md, "The strip drive": the point at (X, Y) in the hub plane (rotating),
+// r = |(X, Y)|, at the azimuth psi + atan2(Y, X); c_j = k_j w_j(r) t_j(psi_p) / (pi rho) (the thrust per unit
+// span f = F_z / (pi rho) in the code's units), and dc_j / d(v, w, u) from X = e + (x - e + u) ex_0 + w ez_0,
+// Y = v.
+void BladeEquations::strip_drive(const LoadPoint& p, const double* z, double psi, const FlightState& f,
+                                 Eigen::VectorXd& c, Eigen::MatrixXd& dc) const {
+  const aero::FiniteStateInflow& m = inflow_model(f);
+  const auto& q = f.inflow_states;
+  const double e = frame_.root_offset;
+  const double X = e + (p.x - e + z[inertia::kU]) * frame_.ex[0] + z[inertia::kW] * frame_.ez[0], Y = z[inertia::kV];
+  const double r = std::hypot(X, Y), psi_p = psi + std::atan2(Y, X);
+  const double drdX = X / r, drdY = Y / r, dpdX = -Y / (r * r), dpdY = X / (r * r);
+  const double k = 1.0 / (M_PI * rotor_.air_density);
+  for (int j = 0; j < m.size(); ++j) {
+    const aero::InflowStateShape& s = m.states[static_cast<size_t>(j)];
+    const double h = s.harmonic, a = h * psi_p;
+    const double t = s.sine ? std::sin(a) : std::cos(a), dt = s.sine ? h * std::cos(a) : -h * std::sin(a);
+    double w = 0.0, dw = 0.0;  // w_j(r) and its slope by Horner's rule
+    for (auto i = s.drive.size(); i-- > 0;) dw = dw * r + w, w = w * r + s.drive[i];
+    const double kj = k * (s.harmonic == 0 ? q.thrust_weight : q.moment_weight);
+    c[j] = kj * w * t;
+    const double dX = kj * (dw * drdX * t + w * dt * dpdX), dY = kj * (dw * drdY * t + w * dt * dpdY);
+    dc(j, 0) = dY, dc(j, 1) = dX * frame_.ez[0], dc(j, 2) = dX * frame_.ex[0];  // d/dv, d/dw, d/du
+  }
+}
+
+// The Pitt–Peters drive from the hub loads: C = P(psi) (force, moment) (inflow_load_map).
+Eigen::VectorXd BladeEquations::hub_loads_drive(const double* hub, double psi, const FlightState& f) const {
+  Eigen::Matrix<double, 6, 1> h;
+  for (int i = 0; i < 6; ++i) h[i] = hub[i];
+  if (inflow_model(f).size() != 3)
+    throw std::invalid_argument("BladeEquations: the hub-loads drive is the three Pitt-Peters states'");
+  return inflow_load_map(psi, f) * h;
+}
+
+Eigen::VectorXd BladeEquations::inflow_drive(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
+                                             const Eigen::VectorXd& ydd, double psi, const FlightState& f) const {
+  FlightState fa = f;
+  fa.inertia_loads = false;
+  Eigen::VectorXd Q, tau;
+  double hub[6];
+  generalized_loads(y, yd, ydd, psi, fa, Q, hub, &tau);
+  return tau;
 }
 
 // The loads and their derivatives with respect to the last `Blocks` of the blocks (y, y', y'')
@@ -382,7 +444,8 @@ template <int Blocks, bool Reference>
 void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd,
                                        const Eigen::VectorXd& ydd, double psi, const FlightState& f,
                                        Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
-                                       Eigen::MatrixXd* dH) const {
+                                       Eigen::MatrixXd* dH, Eigen::VectorXd* drive,
+                                       Eigen::MatrixXd* drive_jacobian) const {
   static_assert(Blocks == 1 || Blocks == 3, "y'' alone or all three blocks");
   constexpr int first = 3 - Blocks, kAD = 6 * (Blocks - 1), kDirs = 6 * Blocks;
   using Grad = std::conditional_t<(kAD > 0), ad::Gradient<(kAD > 0 ? kAD : 1)>, double>;
@@ -391,6 +454,15 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
   dQ = Eigen::MatrixXd::Zero(n, Blocks * n);
   if (dH) *dH = Eigen::MatrixXd::Zero(6, Blocks * n);
   for (int i = 0; i < 6; ++i) hub[i] = 0.0;
+  const bool strip = drive && !inflow_model(f).hub_loads_drive;
+  const int K = drive ? f.inflow_states.size() : 0;
+  if (drive) *drive = Eigen::VectorXd::Zero(K);
+  if (drive_jacobian) *drive_jacobian = Eigen::MatrixXd::Zero(K, Blocks * n);
+  // The hub-loads drive needs the hub loads' Jacobian.
+  Eigen::MatrixXd dH_own;
+  if (drive_jacobian && !strip && !dH) dH_own = Eigen::MatrixXd::Zero(6, Blocks * n), dH = &dH_own;
+  Eigen::VectorXd c(K);
+  Eigen::MatrixXd dc(K, 3);
   LocalState s;
   std::array<ad::TimeJet<Grad>, inertia::kLocalVariables> z;
   Grad out[kPointOutputs];
@@ -442,6 +514,22 @@ void BladeEquations::local_derivatives(const Eigen::VectorXd& y, const Eigen::Ve
     if (first == 0) dQ.leftCols(n).noalias() -= (w * L[inertia::kU]) * p.foreshortening;
     for (int i = 0; i < 6; ++i) hub[i] += w * L[6 + i];
     if (dH) dH->noalias() += w * dL.bottomRows(6);
+    if (strip) {
+      strip_drive(p, s.z, psi, f, c, dc);
+      drive->noalias() += (w * L[8]) * c;
+      if (drive_jacobian) {
+        drive_jacobian->noalias() += (w * c) * dL.row(8);
+        // The position's share, in the displacement block (v, w from the fields, u = -1/2 y^T G y).
+        if (first == 0)
+          drive_jacobian->leftCols(n).noalias() +=
+              (w * L[8]) * (dc.col(0) * p.fields.row(inertia::kV) + dc.col(1) * p.fields.row(inertia::kW) -
+                            dc.col(2) * s.Gy.transpose());
+      }
+    }
+  }
+  if (drive && !strip) {
+    *drive = hub_loads_drive(hub, psi, f);
+    if (drive_jacobian) *drive_jacobian = inflow_load_map(psi, f) * (*dH);
   }
 }
 
@@ -552,11 +640,12 @@ Eigen::VectorXd BladeEquations::state_rate(const Eigen::VectorXd& x, double psi,
   dx.head(n) = yd;
   dx.segment(n, n) = -M.partialPivLu().solve(R0);
   if (inflow_count()) {
-    // M_a w' = C(psi, y, y', y'') - C_ref - L^-1 w (doc/theory/dynamic-inflow.md, "The state equations").
+    // M_a a' = tau(psi, y, y', y'') - tau_ref - L^-1 a (doc/theory/dynamic-inflow.md, "The state equations").
     const auto& q = f.inflow_states;
-    const Eigen::Vector3d w = x.segment(2 * n, 3);
-    const Eigen::Vector3d C = inflow_loads(aerodynamic_hub_loads(y, yd, dx.segment(n, n), psi, fw), psi, f);
-    dx.segment(2 * n, 3) = q.apparent_mass.partialPivLu().solve(C - q.reference - q.gain_inverse * w);
+    const int ic = inflow_count();
+    const Eigen::VectorXd w = x.segment(2 * n, ic);
+    const Eigen::VectorXd C = inflow_drive(y, yd, dx.segment(n, n), psi, fw);
+    dx.segment(2 * n, ic) = q.model.apparent_mass.partialPivLu().solve(C - q.drive_reference() - q.model.gain_inverse * w);
   }
   if (airfoil_count())
     dx.segment(airfoil_offset(), airfoil_count()) =
@@ -583,9 +672,10 @@ BladeEvaluation BladeEquations::evaluate_state(const Eigen::VectorXd& x, const E
   ev.residual.conservativeResize(n + e);
   if (inflow_count()) {
     const auto& q = f.inflow_states;
-    const Eigen::Vector3d w = xe.segment(2 * n, 3), wd = xde.segment(2 * n, 3);
-    const Eigen::Vector3d C = inflow_loads(aerodynamic_hub_loads(y, yd, ydd, psi, fw), psi, f);
-    ev.residual.segment(n, 3) = q.apparent_mass * wd + q.gain_inverse * w - (C - q.reference);
+    const int ic = inflow_count();
+    const Eigen::VectorXd w = xe.segment(2 * n, ic), wd = xde.segment(2 * n, ic);
+    const Eigen::VectorXd C = inflow_drive(y, yd, ydd, psi, fw);
+    ev.residual.segment(n, ic) = q.model.apparent_mass * wd + q.model.gain_inverse * w - (C - q.drive_reference());
   }
   if (airfoil_count()) {
     const int a = airfoil_offset(), m = airfoil_count();
@@ -626,14 +716,15 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
   // and the hub loads' dH/dp by central differences (the loads are smooth in both; inertia depends on
   // neither, so dH/dp is the aerodynamic loads' own), then spread over the extra states (each of a
   // station's two states moves its deficit one for one).
-  Eigen::MatrixXd Rx = Eigen::MatrixXd::Zero(n, e), Hx = Eigen::MatrixXd::Zero(6, e);
+  // With inflow states, also the drive's d tau / dp (in the aerodynamic loads alone).
+  Eigen::MatrixXd Rx = Eigen::MatrixXd::Zero(n, e), Cx = Eigen::MatrixXd::Zero(ic, e);
   for (int k = 0; k < ic + ns; ++k) {
     FlightState fp = fw, fm = fw;
     double h;
     if (k < ic) {
-      const Eigen::Vector3d w = xw.head(3);
+      const Eigen::VectorXd w = xw.head(ic);
       h = std::cbrt(1.1e-16) * std::max(0.01, std::abs(w[k]));
-      Eigen::Vector3d wp = w, wm = w;
+      Eigen::VectorXd wp = w, wm = w;
       wp[k] += h, wm[k] -= h;
       fp = with_inflow_states(fw, wp), fm = with_inflow_states(fw, wm);
     } else {
@@ -641,14 +732,18 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
       h = std::cbrt(1.1e-16) * std::max(0.01, std::abs(d));
       fp.airfoil_deficits[k - ic] += h, fm.airfoil_deficits[k - ic] -= h;
     }
-    Eigen::VectorXd Qp(n), Qm(n);
+    // (The inertia loads depend on neither parameter: the drive's difference is the aerodynamic loads' own.)
+    Eigen::VectorXd Qp(n), Qm(n), tp, tm;
     double hp[6], hm[6];
-    generalized_loads(y, yd, ydd, psi, fp, Qp, hp);
-    generalized_loads(y, yd, ydd, psi, fm, Qm, hm);
-    Eigen::VectorXd Rk = -(Qp - Qm) / (2 * h), Hk(6);
-    for (int i = 0; i < 6; ++i) Hk[i] = (hp[i] - hm[i]) / (2 * h);
+    generalized_loads(y, yd, ydd, psi, fp, Qp, hp, ic ? &tp : nullptr);
+    generalized_loads(y, yd, ydd, psi, fm, Qm, hm, ic ? &tm : nullptr);
+    const Eigen::VectorXd Rk = -(Qp - Qm) / (2 * h);
+    const Eigen::VectorXd Ck = ic ? Eigen::VectorXd((tp - tm) / (2 * h)) : Eigen::VectorXd();
     const int c = k < ic ? k : ic + 2 * (k - ic);
-    for (int j = 0; j < (k < ic ? 1 : 2); ++j) Rx.col(c + j) = Rk, Hx.col(c + j) = Hk;
+    for (int j = 0; j < (k < ic ? 1 : 2); ++j) {
+      Rx.col(c + j) = Rk;
+      if (ic) Cx.col(c + j) = Ck;
+    }
   }
   // Blade rows with R_x: y'' = -M^-1 (K y + C y' + R_x x_e) + b.
   s.A.block(n, 2 * n, n, e) = -lu.solve(Rx);
@@ -659,41 +754,45 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
   if (ic) {
     FlightState fa = fw;
     fa.inertia_loads = false;
-    HubLoads ha;
-    Eigen::MatrixXd dHa;  // 6 x 3n
+    Eigen::VectorXd Ck;
+    Eigen::MatrixXd CY;  // ic x 3n: d tau / d(y, y', y'')
     if (!fd_) {
-      // The AD pass alone (no structural operator: the aerodynamic hub loads do not need it).
+      // The local pass alone (no structural operator: the aerodynamic loads do not need it).
       Eigen::VectorXd Qa;
       Eigen::MatrixXd dQa;
       double hub[6];
-      if (reference_pass_) local_derivatives<3, true>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
-      else local_derivatives<3, false>(y, yd, ydd, psi, fa, Qa, hub, dQa, &dHa);
-      ha.force = {hub[0], hub[1], hub[2]};
-      ha.moment = {hub[3], hub[4], hub[5]};
+      if (reference_pass_) local_derivatives<3, true>(y, yd, ydd, psi, fa, Qa, hub, dQa, nullptr, &Ck, &CY);
+      else local_derivatives<3, false>(y, yd, ydd, psi, fa, Qa, hub, dQa, nullptr, &Ck, &CY);
     } else {
-      const BladeLinearization La = linearize(y, yd, ydd, psi, fa);
-      ha = La.hub;
-      dHa = La.hub_jacobian;
+      // STRUCT JACOBIAN FD: central differences in (y, y', y'').
+      Ck = inflow_drive(y, yd, ydd, psi, fw);
+      CY.resize(ic, 3 * n);
+      Eigen::VectorXd X(3 * n);
+      X << y, yd, ydd;
+      for (int d = 0; d < 3 * n; ++d) {
+        const double h = fd_step_ > 0 ? fd_step_ : std::cbrt(1.1e-16) * (1.0 + std::abs(X[d]));
+        Eigen::VectorXd Xp = X, Xm = X;
+        Xp[d] += h, Xm[d] -= h;
+        CY.col(d) = (inflow_drive(Xp.head(n), Xp.segment(n, n), Xp.tail(n), psi, fw) -
+                     inflow_drive(Xm.head(n), Xm.segment(n, n), Xm.tail(n), psi, fw)) /
+                    (2 * h);
+      }
     }
-    const Eigen::Matrix<double, 3, 6> P = inflow_load_map(psi, f);
-    const Eigen::MatrixXd CY = P * dHa;  // 3 x 3n: d C / d(y, y', y'')
-    const Eigen::MatrixXd Cx = P * Hx;   // 3 x e: d C / d(extra states)
     const auto& q = f.inflow_states;
-    const Eigen::PartialPivLU<Eigen::Matrix3d> ma(q.apparent_mass);
-    // Inflow rows: M_a w1' = C_k + C_Y (Y1 - Y_k) + C_x (x1 - x_k) - C_ref - L^-1 w1, with y1'' from the
-    // blade rows.
+    const Eigen::PartialPivLU<Eigen::MatrixXd> ma(q.model.apparent_mass);
+    // Inflow rows: M_a a1' = tau_k + tau_Y (Y1 - Y_k) + tau_x (x1 - x_k) - tau_ref - L^-1 a1, with y1'' from
+    // the blade rows.
     const Eigen::MatrixXd Cydd = CY.rightCols(n);
-    Eigen::MatrixXd G = Cydd * Ab;  // 3 x (2n + e)
+    Eigen::MatrixXd G = Cydd * Ab;  // ic x (2n + e)
     G.leftCols(n) += CY.leftCols(n);
     G.middleCols(n, n) += CY.middleCols(n, n);
     Eigen::MatrixXd Cxl = Cx;  // with -L^-1 on the inflow states' own columns
-    Cxl.leftCols(3) -= q.gain_inverse;
+    Cxl.leftCols(ic) -= q.model.gain_inverse;
     G.rightCols(e) += Cxl;
-    s.A.middleRows(2 * n, 3) = ma.solve(G);
-    const Eigen::Vector3d Ck = inflow_loads(ha, psi, f);
-    const Eigen::Vector3d c0 = Ck - q.reference - CY.leftCols(n) * y - CY.middleCols(n, n) * yd - Cydd * ydd -
+    s.A.middleRows(2 * n, ic) = ma.solve(G);
+    const Eigen::VectorXd c0 = Ck - q.drive_reference() - CY.leftCols(n) * y - CY.middleCols(n, n) * yd - Cydd * ydd -
                                Cx * xw + Cydd * bb;
-    s.b.segment(2 * n, 3) = ma.solve(c0);
+    s.b.segment(2 * n, ic) = ma.solve(c0);
   }
   if (ns) {
     // Airfoil rows (doc/theory/unsteady-airfoil.md, "Linearization"): d1' = g_k + g_Y (Y1 - Y_k) +
@@ -702,11 +801,11 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
     Eigen::VectorXd ar, sg;
     Eigen::MatrixXd J;  // 2 ns x 3n: rows (W3', sigma) of each station
     station_drives(y, yd, ydd, psi, fw, ar, sg, &J);
-    Eigen::MatrixXd Jw = Eigen::MatrixXd::Zero(2 * ns, 3);
+    Eigen::MatrixXd Jw = Eigen::MatrixXd::Zero(2 * ns, ic);
     for (int k = 0; k < ic; ++k) {
-      const Eigen::Vector3d w = xw.head(3);
+      const Eigen::VectorXd w = xw.head(ic);
       const double h = std::cbrt(1.1e-16) * std::max(0.01, std::abs(w[k]));
-      Eigen::Vector3d wp = w, wm = w;
+      Eigen::VectorXd wp = w, wm = w;
       wp[k] += h, wm[k] -= h;
       Eigen::VectorXd arp, sgp, arm, sgm;
       station_drives(y, yd, ydd, psi, with_inflow_states(fw, wp), arp, sgp, nullptr);
@@ -722,7 +821,7 @@ StateLinearization BladeEquations::linearize_state(const Eigen::VectorXd& x, con
         const Eigen::RowVectorXd gY = -B[i] * d[r] * J.row(2 * st + 1) - A[i] * J.row(2 * st);  // 1 x 3n
         Eigen::RowVectorXd G = gY.tail(n) * Ab;  // 1 x (2n + e)
         G.head(2 * n) += gY.head(2 * n);
-        if (ic) G.segment(2 * n, 3) += -B[i] * d[r] * Jw.row(2 * st + 1) - A[i] * Jw.row(2 * st);
+        if (ic) G.segment(2 * n, ic) += -B[i] * d[r] * Jw.row(2 * st + 1) - A[i] * Jw.row(2 * st);
         G[ao + r] += -sg[st] * B[i];
         s.A.row(ao + r) = G;
         const double g = -sg[st] * B[i] * d[r] - A[i] * ar[st];
@@ -748,7 +847,7 @@ Eigen::VectorXd StateLinearization::rate(const Eigen::VectorXd& x1) const {
 
 std::vector<std::string> BladeEquations::exponent_labels() const {
   std::vector<std::string> l = labels_;
-  if (inflow_states_) l.insert(l.end(), {"INFL0", "INFL1C", "INFL1S"});
+  l.insert(l.end(), inflow_labels_.begin(), inflow_labels_.end());
   for (int k = 1; k <= airfoil_count(); ++k) l.push_back("AIRF" + std::to_string(k));
   return l;
 }
@@ -766,7 +865,8 @@ FlightState BladeEquations::with_extra_states(const FlightState& f, const Eigen:
   if (x.size() <= 2 * n) return f;
   if (x.size() != state_size()) throw std::invalid_argument("BladeEquations: wrong number of extra states");
   // Inflow states at rest add nothing (and need no inflow-state equations in f).
-  FlightState g = inflow_count() && !x.segment(2 * n, 3).isZero(0.0) ? with_inflow_states(f, x.segment(2 * n, 3)) : f;
+  const int ic = inflow_count();
+  FlightState g = ic && !x.segment(2 * n, ic).isZero(0.0) ? with_inflow_states(f, x.segment(2 * n, ic)) : f;
   const int ns = static_cast<int>(stations_.size());
   if (ns) {
     const Eigen::VectorXd d = x.segment(airfoil_offset(), 2 * ns);
@@ -862,11 +962,13 @@ Eigen::VectorXd BladeEquations::airfoil_state_rates(const Eigen::VectorXd& y, co
 FlightState BladeEquations::with_inflow_states(const FlightState& f, const Eigen::VectorXd& w) const {
   FlightState g = f;
   if (w.size() == 0) return g;
-  if (w.size() != 3) throw std::invalid_argument("BladeEquations: the inflow states are three");
   if (!f.inflow_states.set())
     throw std::invalid_argument("BladeEquations: the blade carries inflow states but the flight state has no "
                                 "inflow-state equations (FlightState::inflow_states)");
-  g.stream.inflow.d0 = w[0], g.stream.inflow.d1c = w[1], g.stream.inflow.d1s = w[2];
+  if (w.size() != f.inflow_states.size())
+    throw std::invalid_argument("BladeEquations: " + std::to_string(w.size()) + " inflow states for a model of " +
+                                std::to_string(f.inflow_states.size()));
+  g.stream.inflow.set_state_inflow(f.inflow_states.model.states, w.data());
   return g;
 }
 

@@ -19,14 +19,15 @@
 // see the equations only through their first-order state form
 // (doc/theory/blade-equations.md, "First-order state form"):
 //   x = (y, y', w),  x' = f(psi, x):  y' = y',  y'' = -M(y, y')^-1 R(y, y', 0),  w' = g(psi, x)
-// with w an optional block of extra states that the blade may carry: the three
-// Pitt–Peters inflow states (AeroOptions::inflow_states; aero/dynamic_inflow.hpp,
-// doc/theory/dynamic-inflow.md), then the 2 N attached-flow airfoil states of N spanwise stations
+// with w an optional block of extra states that the blade may carry: the states of a finite-state
+// inflow model, Pitt–Peters or Peters–He (AeroOptions::inflow_states; aero/finite_state_inflow.hpp,
+// doc/theory/dynamic-inflow.md, doc/theory/peters-he-inflow.md), then the 2 N attached-flow airfoil states of N spanwise stations
 // (AeroOptions::airfoil_states; aero/indicial_lift.hpp, doc/theory/unsteady-airfoil.md, "Coupling to
 // the blade"), else none (extra_states() == 0).
 // (doc/theory/blade-equations.md)
 #include <Eigen/Dense>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "ad/time_jet.hpp"
@@ -52,7 +53,7 @@ struct PitchControls {
 struct FlightState {
   PitchControls controls;
   aero::FreeStream stream;
-  // The inflow states' equations M w' + L^-1 w = C - C_ref (blades that carry them, AeroOptions::inflow_states).
+  // The inflow states' equations M a' + L^-1 a = tau - tau_ref (blades that carry them, AeroOptions::inflow_states).
   aero::InflowStateEquations inflow_states;
   // false: the aerodynamic loads alone (the inflow states' driving loads); internal to BladeEquations.
   bool inertia_loads = true;
@@ -104,9 +105,10 @@ struct AeroOptions {
   bool reverse_flow = true;                    // false: normal-flow lift over the reversed region
   bool radial_drag = false;                    // spanwise component of the profile drag
   bool aerodynamics = true;                    // false: in vacuum (checks)
-  // The three Pitt–Peters inflow states w = (lambda_0, lambda_1c, lambda_1s) in the extra-state block
-  // (perturbations about the flight state's inflow; FlightState::inflow_states gives their equations).
-  bool inflow_states = false;
+  // The inflow states of a finite-state model in the extra-state block, by their labels (empty: none;
+  // Pitt–Peters: INFL0, INFL1C, INFL1S): perturbations about the flight state's inflow, whose model and
+  // equations FlightState::inflow_states gives (it must have as many states).
+  std::vector<std::string> inflow_states;
   // Attached-flow airfoil states (Jones' two lag states, aero/indicial_lift.hpp) at this many spanwise
   // stations, each giving the upwash deficit of the load points of its strip (0: none, the
   // quasi-steady loads; doc/theory/unsteady-airfoil.md, "Coupling to the blade").
@@ -138,7 +140,7 @@ class BladeEquations {
   int extra_states() const { return inflow_count() + airfoil_count(); }
   // The extra-state block's parts: the inflow states first, then the airfoil states (two per station,
   // station by station from the root: x1 (b1), x2 (b2) of aero/indicial_lift.hpp as deficits, below).
-  int inflow_count() const { return inflow_states_ ? 3 : 0; }
+  int inflow_count() const { return static_cast<int>(inflow_labels_.size()); }
   int airfoil_count() const { return 2 * static_cast<int>(stations_.size()); }
   int airfoil_offset() const { return 2 * n_ + inflow_count(); }  // index of the first airfoil state in x
   // The airfoil-state stations: where each strip's states are driven, and the strip [from, to].
@@ -147,17 +149,22 @@ class BladeEquations {
   };
   std::vector<AirfoilStationInfo> airfoil_stations() const;
   // The names of the state form's degrees of freedom: the modes, then the extra states
-  // (INFL0, INFL1C, INFL1S: the inflow states; AIRF1, AIRF2, ...: the airfoil states, two per station,
+  // (the inflow states' labels, AeroOptions::inflow_states, e.g. INFL0, INFL1C, INFL1S; AIRF1, AIRF2, ...: the airfoil states, two per station,
   // AIRF(2s-1) the slow (b1) and AIRF(2s) the fast (b2) state of station s), as the exponents are labelled.
   std::vector<std::string> exponent_labels() const;
-  // The rotor loads that drive the inflow states, C = (k_T T, k_M m cos psi, k_M m sin psi), and their
-  // derivatives with respect to the blade's hub loads (force, moment) (doc/theory/dynamic-inflow.md).
+  // The inflow states' drive, tau_j = k_j int f(r) w_j(r) t_j(psi) dr from the blade's aerodynamic thrust
+  // per unit span f (aero/dynamic_inflow.hpp, InflowStateEquations; doc/theory/dynamic-inflow.md).
+  Eigen::VectorXd inflow_drive(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
+                               double psi, const FlightState& f) const;
+  // The Pitt–Peters rotor loads, C = (k_T T, k_M m cos psi, k_M m sin psi) from the blade's hub loads (the
+  // trim's steady inflow, DYNINF BASE PITT, and the reported rotor loads), and their derivatives with
+  // respect to the hub loads (force, moment) (doc/theory/dynamic-inflow.md).
   Eigen::Vector3d inflow_loads(const HubLoads& aerodynamic, double psi, const FlightState& f) const;
   Eigen::Matrix<double, 3, 6> inflow_load_map(double psi, const FlightState& f) const;
   // The blade's aerodynamic hub loads alone (no inertia) at (y, y', y''), for the inflow states.
   HubLoads aerodynamic_hub_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                                  double psi, const FlightState& f) const;
-  // The flight state with the inflow states w in its inflow (w empty: f itself).
+  // The flight state with the inflow states w in its inflow (w empty: f itself; else as many as the model's).
   FlightState with_inflow_states(const FlightState& f, const Eigen::VectorXd& w) const;
   // The flight state with the extra states of x (size 2n: none, f itself) in it: the inflow states in
   // the inflow, the airfoil states' upwash deficit d_1 + d_2 of each station.
@@ -229,8 +236,18 @@ class BladeEquations {
   template <typename S>
   void point_loads(const LoadPoint& p, const std::array<ad::TimeJet<S>, inertia::kLocalVariables>& z, double psi,
                    const FlightState& f, S* out, AccelerationJacobian* accel) const;
+  // With `drive`, also the inflow states' drive tau (inflow_drive; f must carry the inflow-state equations).
   void generalized_loads(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
-                         double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub) const;
+                         double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub,
+                         Eigen::VectorXd* drive = nullptr) const;
+  // The flight state's inflow model (throws if it has none).
+  const aero::FiniteStateInflow& inflow_model(const FlightState& f) const;
+  // One point's strip drive, tau_j += weight F_z c_j, at its deformed position z (local variables), and
+  // dc_j / d(v, w, u) (K x 3).
+  void strip_drive(const LoadPoint& p, const double* z, double psi, const FlightState& f, Eigen::VectorXd& c,
+                   Eigen::MatrixXd& dc) const;
+  // The Pitt–Peters drive from the blade's hub loads (hub[6]: force, moment).
+  Eigen::VectorXd hub_loads_drive(const double* hub, double psi, const FlightState& f) const;
   // The loads of one point with their derivatives (12 x 18: z, z', z'') by the hand-derived chain rule.
   void point_jacobian(const LoadPoint& p, const LocalState& s, double psi, const FlightState& f, double* out,
                       Eigen::Matrix<double, kPointOutputs, 18>& D) const;
@@ -238,7 +255,8 @@ class BladeEquations {
   template <int Blocks, bool Reference>
   void local_derivatives(const Eigen::VectorXd& y, const Eigen::VectorXd& yd, const Eigen::VectorXd& ydd,
                          double psi, const FlightState& f, Eigen::VectorXd& Q, double* hub, Eigen::MatrixXd& dQ,
-                         Eigen::MatrixXd* dH) const;
+                         Eigen::MatrixXd* dH, Eigen::VectorXd* drive = nullptr,
+                         Eigen::MatrixXd* drive_jacobian = nullptr) const;
   void structural(const Eigen::VectorXd& y, double psi, const FlightState& f, Eigen::VectorXd& F,
                   Eigen::MatrixXd* K) const;
 
@@ -254,7 +272,7 @@ class BladeEquations {
   inertia::BladeFrame frame_;
   aero::AirfoilModel airfoil_;
   bool aerodynamics_ = true;
-  bool inflow_states_ = false;
+  std::vector<std::string> inflow_labels_;
   bool reference_pass_ = false;
   std::vector<AirfoilStation> stations_;
   aero::IndicialCoefficients indicial_;

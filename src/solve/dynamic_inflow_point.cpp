@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <complex>
+#include <stdexcept>
+
 
 namespace imra::solve {
 
@@ -12,6 +14,22 @@ Eigen::Vector2d closure_weights(model::InflowClosure c, int n) {
     case model::InflowClosure::Cyclic: return {0.0, 0.5 * n};
   }
   return {0.0, 0.0};
+}
+
+aero::FiniteStateInflow dynamic_inflow_model(const model::DynamicInflowSpec& spec, const aero::DiskFlow& flow) {
+  aero::FiniteStateInflow m;
+  switch (spec.model) {
+    case model::DynamicInflowModel::PittPeters: m = aero::pitt_peters_states(aero::pitt_peters(flow)); break;
+    case model::DynamicInflowModel::PetersHe: throw std::invalid_argument("dynamic_inflow_model: Peters-He: not yet");
+    case model::DynamicInflowModel::None: throw std::invalid_argument("dynamic_inflow_model: no model");
+  }
+  m.apparent_mass *= spec.mass_scale;
+  return m;
+}
+
+aero::DiskFlow disk_flow(const FlightState& f) {
+  const aero::Inflow& in = f.stream.inflow;
+  return {std::hypot(f.stream.mu_x, f.stream.mu_y), in.total(), in.lambda_induced};
 }
 
 namespace {
@@ -63,13 +81,12 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
   p.model.M *= spec.mass_scale;
   p.trim_states = in.lambda_induced * Eigen::Vector3d(1.0, in.kx, in.ky);
 
-  // The rotor's mean aerodynamic loads over the response (the N blades at their own azimuths), the
-  // closure's own mean (its reference C_ref), and the pN/rev loads of the rotor with the states' periodic
-  // answer to them (the harmonics the response leaves out).
+  // The rotor's mean aerodynamic loads over the response (the N blades at their own azimuths) and the
+  // pN/rev loads of the rotor with the states' periodic answer to them (the harmonics the response leaves
+  // out), by the Pitt–Peters model whatever the stability's.
   const int N = eq.rotor().n_blades, J = r.points();
   const Eigen::Vector2d k = closure_weights(spec.closure, N);
   const std::vector<HubLoads> a = aerodynamic_loads(eq, f, r);
-  const Eigen::Vector3d mean_closed = mean(weighted_loads(eq, f, r, a, k[0], k[1]));
   p.mean_loads = mean(weighted_loads(eq, f, r, a, N, N));
   const std::vector<Eigen::Vector3d> one = weighted_loads(eq, f, r, a, 1.0, 1.0);
   for (int order = N; 2 * order < J; order += N) {
@@ -85,11 +102,18 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
   }
   p.steady_states = aero::steady_pitt_peters(mu, in.lambda_free, p.mean_loads).lambda;
 
-  p.equations.apparent_mass = p.model.M;
-  p.equations.gain_inverse = p.model.L_inverse;
-  p.equations.reference = mean_closed;
+  // The stability's states: the model's M a' + L^-1 a = tau - tau_ref, tau_ref the closure's mean drive over
+  // the response (so that a = 0 is the response's own inflow on average).
+  p.equations.model = dynamic_inflow_model(spec, {mu, in.total(), in.lambda_induced});
   p.equations.thrust_weight = k[0];
   p.equations.moment_weight = k[1];
+  p.equations.reference = Eigen::VectorXd::Zero(p.equations.size());
+  FlightState g = f;
+  g.inflow_states = p.equations;
+  for (int j = 0; j < J; ++j)
+    p.equations.reference += eq.inflow_drive(r.y.col(j), r.yd.col(j), r.ydd.col(j), r.psi[static_cast<size_t>(j)],
+                                             r.w.rows() ? eq.with_extra_states(g, r.state(j)) : g) /
+                             static_cast<double>(J);
   return p;
 }
 

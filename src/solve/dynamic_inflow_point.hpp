@@ -1,5 +1,6 @@
 #pragma once
-// The Pitt–Peters inflow states of one flight point (DYNINF card; doc/theory/dynamic-inflow.md):
+// The inflow states of one flight point (DYNINF card; doc/theory/dynamic-inflow.md): the Pitt–Peters
+// diagnostics and the stability's states of the spec's model (Pitt–Peters or Peters–He):
 // the perturbation model about the point's trimmed momentum inflow, the closure's loads, and the
 // steady inflow the rotor's mean loads give (the check that the steady part is the trim's inflow).
 #include <Eigen/Dense>
@@ -16,7 +17,7 @@ namespace imra::solve {
 struct DynamicInflowPoint {
   model::DynamicInflowSpec spec;
   aero::PittPeters model;                 // M (times MSCALE), L = Lbar / V about the trim's flow
-  aero::InflowStateEquations equations;   // what the stability's flight state carries
+  aero::InflowStateEquations equations;   // what the stability's flight state carries (the spec's model)
   // The mean over the response of the rotor's aerodynamic loads (C_T, C_c, C_s): N times the mean of
   // the blade's thrust and resolved flap moment (exact for N identical blades in periodic motion).
   Eigen::Vector3d mean_loads = Eigen::Vector3d::Zero();
@@ -36,7 +37,12 @@ struct DynamicInflowPoint {
   std::vector<Harmonic> harmonics;
 };
 
-// `eq`: the blade equations with the inflow states (AeroOptions::inflow_states); `f`: the trimmed
+// The finite-state model of the spec (Pitt–Peters or Peters–He, apparent mass times MSCALE) about the flow.
+aero::FiniteStateInflow dynamic_inflow_model(const model::DynamicInflowSpec& spec, const aero::DiskFlow& flow);
+// The flow through the disk of a flight state: mu, the total inflow and its induced part.
+aero::DiskFlow disk_flow(const FlightState& f);
+
+// `eq`: the blade equations with the spec's inflow states (AeroOptions::inflow_states); `f`: the trimmed
 // flight state; `r`: the periodic response (without the states).
 DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightState& f, const PeriodicResponse& r,
                                         const model::DynamicInflowSpec& spec);

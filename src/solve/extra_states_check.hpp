@@ -20,8 +20,7 @@ inline FlightState flight_with_inflow_equations(const Blade& b, double mu) {
   f.stream.mu_x = mu;
   f.stream.inflow = {-0.01, 0.04, 0.6, -0.4};
   const aero::PittPeters p = aero::pitt_peters({mu, 0.03, 0.04});
-  f.inflow_states.apparent_mass = p.M;
-  f.inflow_states.gain_inverse = p.L_inverse;
+  f.inflow_states.model = aero::pitt_peters_states(p);
   f.inflow_states.reference = Eigen::Vector3d(0.005, 0.0002, -0.0001);
   f.inflow_states.thrust_weight = b.rotor.n_blades;
   f.inflow_states.moment_weight = b.rotor.n_blades;

@@ -189,12 +189,18 @@ void point_stability(FlightPoint& fp, const model::ForwardFlightCase& ff, const 
   const Stopwatch stability_clock;
   std::unique_ptr<BladeEquations> with_states;
   FlightState stability_flight = fp.flight;
+  // The inflow states of the DYNINF model (their labels: the model's about this point's flow).
+  const std::vector<std::string> inflow_labels =
+      ff.dynamic_inflow.active() ? dynamic_inflow_model(ff.dynamic_inflow, disk_flow(fp.flight)).labels()
+                                 : std::vector<std::string>{};
   // The response's airfoil states (AIRSTAT RESPONSE YES) after the inflow states' place, at rest.
   const PeriodicResponse stability_response =
-      ff.dynamic_inflow.active() && states_in_response ? with_leading_zero_states(fp.response, 3) : fp.response;
+      ff.dynamic_inflow.active() && states_in_response
+          ? with_leading_zero_states(fp.response, static_cast<int>(inflow_labels.size()))
+          : fp.response;
   if (ff.dynamic_inflow.active() || (ff.aero.airfoil_states > 0 && !states_in_response)) {
     AeroOptions ai = blade.aero;
-    ai.inflow_states = ff.dynamic_inflow.active();
+    ai.inflow_states = inflow_labels;
     ai.airfoil_states = ff.aero.airfoil_states;
     ai.indicial = blade.indicial;
     with_states = std::make_unique<BladeEquations>(blade.rotor, blade.modes, blade.basis, blade.n_elements,

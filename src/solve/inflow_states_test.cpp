@@ -20,7 +20,7 @@ BladeEquations with_states(const test::Blade& b, bool states) {
   so.path = model::StructuralPath::Explicit;
   so.jacobian = model::JacobianMethod::Analytic;
   AeroOptions ao;
-  ao.inflow_states = states;
+  if (states) ao.inflow_states = aero::pitt_peters_labels();
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, ao);
 }
 

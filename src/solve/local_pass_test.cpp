@@ -113,7 +113,7 @@ TEST(LocalPass, TangentsEqualTheAdReferenceWithStatesTablesAndVariants) {
   {
     SCOPED_TRACE("inflow states and airfoil states, C81 table");
     AeroOptions ao;
-    ao.inflow_states = true;
+    ao.inflow_states = aero::pitt_peters_labels();
     ao.airfoil_states = 3;
     ao.table = &table;
     ao.tip_mach = 0.6;

@@ -28,7 +28,7 @@ BladeEquations blade(const test::Blade& b, model::StructuralPath path, bool infl
   so.jacobian = path == model::StructuralPath::Explicit ? model::JacobianMethod::Analytic
                                                         : model::JacobianMethod::Automatic;
   AeroOptions ao;
-  ao.inflow_states = inflow_states;
+  if (inflow_states) ao.inflow_states = aero::pitt_peters_labels();
   ao.airfoil_states = airfoil_states;
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, ao);
 }

@@ -147,8 +147,15 @@ TransitionHistory magnus_transition_history(const PeriodicMatrix& A, int n, cons
     throw std::invalid_argument("magnus_transition_history: output azimuths must be > 0 and increasing");
   if (m.order != 4 && m.order != 6) throw std::invalid_argument("magnus_transition_history: order must be 4 or 6");
   const double richardson = m.order == 4 ? 15.0 : 63.0;  // 2^order - 1
-  Eigen::MatrixXd A0(n, n);
-  A(0.0, A0);
+  // The balancing of the magnitudes over the period, sum_k |A(psi_k)| at 8 azimuths: a coupling that
+  // vanishes at one azimuth (a drive by sin psi at psi = 0) must not push a state's scale to the limits,
+  // where the scaled Omega of the other azimuths would be huge.
+  Eigen::MatrixXd A0(n, n), Ak(n, n);
+  A0.setZero();
+  for (int k = 0; k < 8; ++k) {
+    A(times.back() * k / 8.0, Ak);
+    A0 += Ak.cwiseAbs();
+  }
   const Eigen::VectorXd d = balancing(A0);
   TransitionHistory h;
   int per_period = std::max(m.initial_steps, static_cast<int>(times.size()));

@@ -36,21 +36,21 @@ const RotorExponent* RotorInflowStability::find(int mode, int group) const {
 namespace {
 
 // The rotor's states and their energy weights (doc/theory/floquet.md, "The harmonic content of a
-// Floquet mode"), in the order of the labels: the modes summed over the blades, the three inflow
+// Floquet mode"), in the order of the labels: the modes summed over the blades, the K inflow
 // states, then each blade's extra states (airfoil states) summed over the blades. Blade k's own states
 // at [b k, b (k + 1)): (y, ydot, its extra states); the inflow states last.
-StateWeights rotor_state_weights(const std::vector<double>& omega, int b, int N) {
+StateWeights rotor_state_weights(const std::vector<double>& omega, int b, int N, int K) {
   const int n = static_cast<int>(omega.size()), extra = b - 2 * n;
   const StateWeights one = blade_state_weights(omega, extra);  // groups: n modes, then the extra states
   StateWeights w;
-  w.groups = n + 3 + extra;
+  w.groups = n + K + extra;
   for (int k = 0; k < N; ++k)
     for (int i = 0; i < b; ++i) {
       const int g = one.group[static_cast<size_t>(i)];
-      w.group.push_back(g < n ? g : g + 3);
+      w.group.push_back(g < n ? g : g + K);
       w.weight.push_back(one.weight[static_cast<size_t>(i)]);
     }
-  for (int i = 0; i < 3; ++i) w.group.push_back(n + i), w.weight.push_back(1.0);
+  for (int i = 0; i < K; ++i) w.group.push_back(n + i), w.weight.push_back(1.0);
   return w;
 }
 
@@ -95,15 +95,16 @@ RotorInflowStability rotor_inflow_stability(const BladeEquations& eq, const Flig
                                             const StabilityOptions& o) {
   const int n = eq.size(), N = eq.rotor().n_blades, S1 = eq.state_size();
   // The single blade's state: the blade's own states (the modes, and any rotating-frame extra states)
-  // and the three fixed-frame inflow states at `w0`, which all the blades share.
-  const int w0 = 2 * n;
-  if (S1 - 2 * n < 3) throw std::invalid_argument("rotor_inflow_stability: the blade must carry the inflow states");
-  if (!f.inflow_states.set())
-    throw std::invalid_argument("rotor_inflow_stability: the flight state has no inflow-state equations");
+  // and the K fixed-frame inflow states at `w0`, which all the blades share.
+  const int w0 = 2 * n, K = eq.inflow_count();
+  if (K == 0) throw std::invalid_argument("rotor_inflow_stability: the blade must carry the inflow states");
+  if (f.inflow_states.size() != K)
+    throw std::invalid_argument("rotor_inflow_stability: the flight state has no inflow-state equations of the "
+                                "blade's inflow states");
   std::vector<int> own;  // the blade's own states in its state vector
   for (int i = 0; i < S1; ++i)
-    if (i < w0 || i >= w0 + 3) own.push_back(i);
-  const int b = static_cast<int>(own.size()), S = b * N + 3;
+    if (i < w0 || i >= w0 + K) own.push_back(i);
+  const int b = static_cast<int>(own.size()), S = b * N + K;
   // One blade's share of the rotor loads (weights 1, 1), and none (0, 0): -M^-1 L^-1 alone.
   FlightState one = f, none = f;
   one.inflow_states.thrust_weight = one.inflow_states.moment_weight = 1.0;
@@ -125,11 +126,11 @@ RotorInflowStability rotor_inflow_stability(const BladeEquations& eq, const Flig
       A0.evaluate(psik, a0);
       for (int i = 0; i < b; ++i) {
         for (int j = 0; j < b; ++j) A(b * k + i, b * k + j) = a1(own[i], own[j]);
-        for (int j = 0; j < 3; ++j) A(b * k + i, b * N + j) = a1(own[i], w0 + j);
+        for (int j = 0; j < K; ++j) A(b * k + i, b * N + j) = a1(own[i], w0 + j);
       }
-      for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < K; ++i) {
         for (int j = 0; j < b; ++j) A(b * N + i, b * k + j) = a1(w0 + i, own[j]);
-        for (int j = 0; j < 3; ++j)
+        for (int j = 0; j < K; ++j)
           A(b * N + i, b * N + j) += a1(w0 + i, w0 + j) - a0(w0 + i, w0 + j) + (k == 0 ? a0(w0 + i, w0 + j) : 0.0);
       }
     }
@@ -142,7 +143,7 @@ RotorInflowStability rotor_inflow_stability(const BladeEquations& eq, const Flig
   to.samples = r.points();  // the Floquet modes' harmonic content
   const TransitionMatrix T = transition_matrix(rotor_matrix, S, to);
   out.steps = T.steps;
-  const StateWeights weights = rotor_state_weights(eq.mode_frequencies(), b, N);
+  const StateWeights weights = rotor_state_weights(eq.mode_frequencies(), b, N, K);
   for (const CharacteristicExponent& c : characteristic_exponents(T.phi))
     out.exponents.push_back(identify(c, b, N, T.samples, weights, out.state_labels));
   return out;

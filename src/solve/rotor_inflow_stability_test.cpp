@@ -33,7 +33,7 @@ BladeEquations equations(const test::Blade& b, bool states, bool air = true) {
   so.path = model::StructuralPath::Explicit;
   so.jacobian = model::JacobianMethod::Analytic;
   AeroOptions ao;
-  ao.inflow_states = states;
+  if (states) ao.inflow_states = aero::pitt_peters_labels();
   ao.aerodynamics = air;
   return BladeEquations(b.rotor, b.modes, b.basis, 8, so, ao);
 }
@@ -54,8 +54,7 @@ HoverPoint hover(const BladeEquations& eq) {
   EXPECT_TRUE(t.converged) << t.message;
   h.r = resample(t.response, 24);
   const aero::PittPeters p = aero::pitt_peters({0.0, 0.045, 0.045});
-  h.f.inflow_states.apparent_mass = p.M;
-  h.f.inflow_states.gain_inverse = p.L_inverse;
+  h.f.inflow_states.model = aero::pitt_peters_states(p);
   return h;
 }
 
