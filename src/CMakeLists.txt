@@ -61,6 +61,7 @@ add_library(imra_core
   fem/displacement_field.cpp
   aero/inflow.cpp
   aero/dynamic_inflow.cpp
+  aero/peters_he.cpp
   aero/airfoil_table.cpp
   aero/dynamic_stall.cpp
   structure/blade_structural_operator.cpp
