@@ -141,7 +141,7 @@ FiniteStateInflow peters_he(const DiskFlow& flow, int max_harmonic, int max_powe
     shape.drive = shape.shape;
     shape.label = label(st);
     model.states.push_back(std::move(shape));
-    // (8): tau_P / 2 = s tau, s = 1/4 for m = 0 (tau_P^0 = (1/2) sum int f phi dr), 1/2 for m > 0.
+    // (15): tau_P / 2 = s tau, s = 1/4 for m = 0 (tau_P^0 = (1/2) sum int f phi dr), 1/2 for m > 0.
     s[i] = st.harmonic == 0 ? 0.25 : 0.5;
     k[i] = 2.0 / std::numbers::pi * peters_he_h(st.harmonic, st.radial);
     const bool thrust_state = st.harmonic == 0 && st.radial == 1;

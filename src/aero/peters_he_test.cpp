@@ -8,7 +8,7 @@
 
 #include "fem/gauss_quadrature.hpp"
 
-// Checks of doc/theory/peters-he-inflow.md, section 6.
+// Checks of doc/theory/peters-he-inflow.md, section 8.
 namespace imra::aero {
 namespace {
 
@@ -148,7 +148,7 @@ TEST(PetersHe, HoverGainIsGalerkinMomentum) {
   EXPECT_NEAR(L(0, 0), 0.75, 1e-15);  // Gamma_11^00 = int 3 nu^2 r dr = 3/4
 }
 
-// Section 6.2: the three states (max_harmonic 1, max_power 1) in Pitt-Peters' variables
+// Section 8.2: the three states (max_harmonic 1, max_power 1) in Pitt-Peters' variables
 // lambda = T a, T = diag(sqrt 3, sqrt(15/2), sqrt(15/2)) (the shapes sqrt 3, sqrt(15/2) r), tau = T C:
 // M_eq = T^-1 M T^-1 is Pitt-Peters' M exactly (the disk's added mass 8/(3 pi) and inertia 16/(45 pi));
 // L_eq = T L T is Lbar(chi) / V of Peters & HaQuang entry by entry times the constant ratios
@@ -175,7 +175,7 @@ TEST(PetersHe, ThreeStatesArePittPetersWithOtherWeights) {
   }
 }
 
-// Section 6.2: the lowest state alone, a = A0_1, lambda_0 = sqrt 3 a: time constant
+// Section 8.2: the lowest state alone, a = A0_1, lambda_0 = sqrt 3 a: time constant
 // 3 / (2 pi V) = (9/8) 4 / (3 pi V), steady lambda_0 = (9/16) C_T / V = (9/8) of C_T / (2 V).
 TEST(PetersHe, LowestStateIsNineEighthsOfPittPeters) {
   const DiskFlow hover{0.0, 0.06, 0.06};
@@ -190,7 +190,7 @@ TEST(PetersHe, LowestStateIsNineEighthsOfPittPeters) {
   EXPECT_NEAR(std::sqrt(3.0) * a[0], 9.0 / 16.0 * CT / V, 1e-16);
 }
 
-// Section 6.3: elliptic pressure Delta p = (3/2) C_T nu (blade loading f = 3 C_T r nu, int f dr = C_T) in
+// Section 8.3: elliptic pressure Delta p = (3/2) C_T nu (blade loading f = 3 C_T r nu, int f dr = C_T) in
 // hover: the mean inflow int lambda 2 r dr per C_T / V with the shapes n = 1, 3, .., N is the partial sum of
 // (16), sum_n t_n with t_n = -3 (2n+1) c_n^2 / ((n+3)(n-2)), c_n = n!! / (n (n+1) (n-1)!!):
 // 9/16, 65/128, 1029/2048, 16419/32768, ... falling monotonically (t_n < 0 for n >= 3) to momentum
@@ -198,7 +198,6 @@ TEST(PetersHe, LowestStateIsNineEighthsOfPittPeters) {
 TEST(PetersHe, HoverMeanInflowConvergesToMomentum) {
   const DiskFlow hover{0.0, 0.05, 0.05};
   const double V = mass_flow(hover), CT = 0.005;
-  EXPECT_NEAR(9.0 / 16 - 7.0 / 128, 65.0 / 128, 1e-16);  // the first two terms by hand (doc, 6.3)
   double partial = 0.0, last = 1.0;
   for (int power = 0; power <= 20; power += 2) {
     const int n = power + 1;
@@ -235,11 +234,11 @@ TEST(PetersHe, HoverMeanInflowConvergesToMomentum) {
   EXPECT_NEAR(last - 0.5, 5.6125e-5, 1e-8);  // 11 shapes: 1/2 - 1099635048983/2199023255552
 }
 
-// Section 6.4: hover exponents. The highest cos and sin state of each harmonic m of a triangular
-// truncation (n = m + 1 alone in its block when max_power = m ... ) and the single state A0_1 have
+// Section 8.4: hover exponents. The cos and sin states of the highest harmonic M of the truncation (M, M)
+// (n = M + 1, alone in its block) and the single state A0_1 of (0, 0) have
 // -1 / tau = -pi n (n + 1) V / (2n + 1) (K Gamma = (2n+1) / (pi n (n+1)), H cancels). The block
 // (A0_1, A0_3): the two roots of det(K Gamma - tau I) = 0 with K = (2/pi) diag(1, 4/9),
-// Gamma = [[3/4, sqrt 21 / 24], [sqrt 21 / 24, 21/32]] (hover, section 6.3), by the quadratic formula.
+// Gamma = [[3/4, sqrt 21 / 24], [sqrt 21 / 24, 21/32]] (hover, section 8.3), by the quadratic formula.
 TEST(PetersHe, HoverTimeConstants) {
   const DiskFlow hover{0.0, 0.07, 0.07};
   const double V = mass_flow(hover);
