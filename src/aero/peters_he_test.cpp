@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "fem/gauss_quadrature.hpp"
+#include "validation/reference_table.hpp"
 
 // Checks of doc/theory/peters-he-inflow.md, section 8.
 namespace imra::aero {
@@ -264,6 +266,58 @@ TEST(PetersHe, HoverTimeConstants) {
   EXPECT_NEAR(e[0].real(), -V / t1, 1e-13);
   EXPECT_NEAR(e[1].real(), -V / t2, 1e-13);
   EXPECT_EQ(e[0].imag(), 0.0);
+}
+
+// Section 5a / 8.5: the skewed-wake gain (12)-(13) against the second method of
+// tools/peters_he_skewed_gain.py (reference/peters_he_skewed_gain.csv): the convective pressure of each mode
+// integrated along the inclined stream line and projected on the modes, no closed form used. All entries
+// of the truncation (3, 3) between its cos states (6 x 5 columns) and sin states (4 x 3) at chi = 30, 60,
+// 80 deg, each within its quadrature tolerance of the table.
+TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
+  const auto t = validation::read_reference_table(std::string(IMRA_SOURCE_DIR) + "/reference", "peters_he_skewed_gain");
+  const auto states = peters_he_states(3, 3);
+  auto find = [&](int m, int n, bool sine) {
+    for (std::size_t i = 0; i < states.size(); ++i)
+      if (states[i].harmonic == m && states[i].radial == n && states[i].sine == sine) return static_cast<Eigen::Index>(i);
+    ADD_FAILURE() << "no state " << m << " " << n;
+    return Eigen::Index{0};
+  };
+  int checked = 0;
+  double worst = 0.0;
+  for (const auto& [id, v] : t.values) {
+    if (id.rfind("tol_", 0) == 0) continue;
+    int deg = 0, r = 0, j = 0, m = 0, n = 0;
+    char cs = 0;
+    ASSERT_EQ(std::sscanf(id.c_str(), "%d_%c_%d_%d_%d_%d", &deg, &cs, &r, &j, &m, &n), 6) << id;
+    const bool sine = cs == 's';
+    const Eigen::MatrixXd L = peters_he_gain_shape(states, deg * pi / 180.0);
+    const double tol = t.values.at("tol_" + id).value;
+    const double got = L(find(r, j, sine), find(m, n, sine));
+    EXPECT_NEAR(got, v.value, tol) << id;
+    worst = std::max(worst, std::abs(got - v.value));
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3 * (6 * 5 + 4 * 3));
+  RecordProperty("worst", std::to_string(worst));
+}
+
+// The free inflow M a' + L^-1 a = 0 is stable at every skew: for the truncations (2, 2), (4, 4), (6, 6)
+// (6, 15, 28 states) at chi = 0 .. 89 deg (mu = lambda tan chi), every exponent has Re < 0 (a property,
+// as Pitt-Peters' FreeInflowIsStableAtEverySkew checks for the three states; measured: the least damped
+// Re / V is -2.006 for every truncation of these, at chi = 0).
+TEST(PetersHe, FreeInflowIsStableAtEverySkew) {
+  for (int P : {2, 4, 6}) {
+    double worst = -1e300;
+    for (int deg = 0; deg <= 89; ++deg) {
+      const double chi = deg * pi / 180.0, lambda = 0.05;
+      const DiskFlow f{lambda * std::tan(chi), lambda, 0.03};
+      const auto model = peters_he(f, P, P);
+      const auto e = free_inflow_exponents(model);
+      ASSERT_EQ(static_cast<int>(e.size()), model.size());
+      worst = std::max(worst, e[0].real() / mass_flow(f));
+    }
+    EXPECT_LT(worst, 0.0) << P;
+  }
 }
 
 // The skewed gain at chi -> 0 is the hover gain; the (0,1) row's flow parameter is V (perturbation) or
