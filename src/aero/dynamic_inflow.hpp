@@ -96,6 +96,21 @@ struct InflowStateEquations {
   FiniteStateInflow model;                     // states, M, L^-1 (no states: not set)
   Eigen::VectorXd reference;                   // tau_ref: the closure's mean drive over the response
   double thrust_weight = 0.0, moment_weight = 0.0;  // k_T, k_M
+  // The interblade phase group p the closure is for, with the rotor's N blades: a state of harmonic m is
+  // driven only when m = +-p (mod N) (the blades' loads of group p sum to nothing in the other harmonics;
+  // doc/theory/dynamic-inflow.md, "Closing the single-blade problem"); p < 0: every harmonic (the
+  // coincident blades, and the rotor's own closure of solve/rotor_inflow_stability.hpp).
+  int group = -1, blades = 0;
+  // k_j of a state of harmonic m: with a group, zero outside it and inside k_T for the collective group
+  // (m = 0, N, 2N, ...), k_M for the others; without one, k_T for m = 0 and k_M for m > 0.
+  double harmonic_weight(int m) const {
+    if (group >= 0 && blades > 0) {
+      const int r = m % blades, p = group % blades;
+      if (r != p && r != (blades - p) % blades) return 0.0;
+      return p == 0 ? thrust_weight : moment_weight;
+    }
+    return m == 0 ? thrust_weight : moment_weight;
+  }
   bool set() const { return model.size() > 0; }
   int size() const { return model.size(); }
   Eigen::VectorXd drive_reference() const {  // tau_ref (none given: zero)

@@ -187,7 +187,7 @@ template <typename A> void fields(A& a, aero::FiniteStateInflow& m) {
 }
 template <typename A> void fields(A& a, aero::InflowStateEquations& e) {
   fields(a, e.model);
-  a(e.reference), a(e.thrust_weight), a(e.moment_weight);
+  a(e.reference), a(e.thrust_weight), a(e.moment_weight), a(e.group), a(e.blades);
 }
 template <typename A> void fields(A& a, DynamicInflowPoint::Harmonic& h) { a(h.order), a(h.loads), a(h.states); }
 template <typename A> void fields(A& a, DynamicInflowPoint& d) {

@@ -134,7 +134,9 @@ inline const ChoiceTable<model::StabilityRoute>& stability_route_choices() {
 
 inline const ChoiceTable<model::DynamicInflowModel>& dynamic_inflow_choices() {
   static const ChoiceTable<model::DynamicInflowModel> t{
-      "DYNINF", "MODEL", {{"NONE", model::DynamicInflowModel::None}, {"PITT", model::DynamicInflowModel::PittPeters}}};
+      "DYNINF", "MODEL", {{"NONE", model::DynamicInflowModel::None},
+                 {"PITT", model::DynamicInflowModel::PittPeters},
+                 {"PETERS", model::DynamicInflowModel::PetersHe}}};
   return t;
 }
 inline const ChoiceTable<model::InflowClosure>& inflow_closure_choices() {

@@ -118,6 +118,15 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     di.mass_scale = d->real("MSCALE");
     di.steady_base = d->text("BASE") != "MOMENT";
     di.rotor = d->text("ROTOR") == "YES";
+    di.harmonics = static_cast<int>(d->integer("HARMS"));
+    di.highest_power = static_cast<int>(d->integer("POWER"));
+    // Harmonic m's lowest shape is phi_(m+1)^m, of power r^m (doc/theory/peters-he-inflow.md).
+    if (di.model == model::DynamicInflowModel::PetersHe && di.harmonics > di.highest_power)
+      diag.error((*d)["HARMS"].where,
+                 d->describe("HARMS") + " = " + std::to_string(di.harmonics) + " is above " + d->describe("POWER") +
+                     " = " + std::to_string(di.highest_power) +
+                     ": harmonic m has no radial shape below the power r^m (expected HARMS <= POWER)",
+                 (*d)["HARMS"].width);
     if (di.active() && di.rotor && !deck.first("FLOQUET"))
       diag.warning((*d)["ROTOR"].where, d->describe("ROTOR") + " = YES needs the FLOQUET card; no exponents are computed",
                    (*d)["ROTOR"].width);
@@ -125,7 +134,8 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     // (doc/theory/dynamic-inflow.md).
     if (di.active() && t.inflow != model::InflowModel::Uniform && t.inflow != model::InflowModel::Drees)
       diag.error((*d)["MODEL"].where,
-                 d->describe("MODEL") + " = PITT needs momentum inflow (TRIM INFLOW = UNIFORM or DREES), not INFLOW = " +
+                 d->describe("MODEL") + " = " + d->text("MODEL") +
+                     " needs momentum inflow (TRIM INFLOW = UNIFORM or DREES), not INFLOW = " +
                      trim->text("INFLOW") + ": the inflow states are perturbations of the momentum inflow",
                  (*d)["MODEL"].width);
     if (di.active() && di.steady_base && t.inflow == model::InflowModel::Drees)
@@ -135,7 +145,8 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                    (*d)["BASE"].width);
     if (di.active() && !di.steady_base && !deck.first("FLOQUET"))
       diag.warning((*d)["MODEL"].where,
-                   d->describe("MODEL") + " = PITT with BASE MOMENT acts on the stability analysis only, and the deck "
+                   d->describe("MODEL") + " = " + d->text("MODEL") +
+                       " with BASE MOMENT acts on the stability analysis only, and the deck "
                        "has no FLOQUET card",
                    (*d)["MODEL"].width);
   }

@@ -98,17 +98,27 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "inflow). ROTOR YES adds the exact closure beside the single-blade one: the Floquet exponents of all "
                "N blades (each the response shifted by 2 pi k / N) coupled through the three states, 2 n N + 3 of "
                "them, each labelled by its mode and interblade phase group p (0 collective, N/2 differential, the "
-               "others cyclic); listing section ROTOR INFLOW STABILITY, results member rotor_inflow. The three inflow exponents are listed as INFL0, INFL1C, INFL1S "
-               "(doc/theory/dynamic-inflow.md). Default: no card, no inflow states.",
+               "others cyclic); listing section ROTOR INFLOW STABILITY, results member rotor_inflow. The three inflow "
+               "exponents are listed as INFL0, INFL1C, INFL1S (doc/theory/dynamic-inflow.md). "
+               "MODEL PETERS: the Peters-He finite-state inflow (Peters, Boyd & He 1989; Peters & He 1991) in the "
+               "stability analysis instead of the three Pitt-Peters states: harmonics m = 0 .. HARMS, radial shapes "
+               "phi_n^m(r) with n = m + 1, m + 3, ... up to the power r^POWER (n - 1 <= POWER), cos for every m and "
+               "sin for m >= 1 (HARMS 3, POWER 3: 10 states), the wake-skew gain of Peters & He, driven by the "
+               "strips' thrust at their deformed positions; the states are labelled A<m>_<n> (cos) and B<m>_<n> (sin) "
+               "(doc/theory/peters-he-inflow.md). The closure weights, MSCALE, BASE and ROTOR act as for PITT; the "
+               "trim and the response fly on the same inflow as with PITT (BASE), the Peters-He states are "
+               "perturbations about it. Default: no card, no inflow states.",
                CardKind::Data, false, 0,
-               {choice("MODEL", {"NONE", "PITT"}, "Dynamic inflow model.").def("NONE"),
+               {choice("MODEL", {"NONE", "PITT", "PETERS"}, "Dynamic inflow model.").def("NONE"),
                 choice("CLOSURE", {"CYCLIC", "COLLECT", "COINC"}, "Rotor loads from the one blade's (mode group).")
                     .def("CYCLIC"),
-                real("MSCALE", D::None, "Factor on the Pitt-Peters apparent mass M.").def("1.0").gt(0).le(10),
+                real("MSCALE", D::None, "Factor on the model's apparent mass M.").def("1.0").gt(0).le(10),
                 choice("BASE", {"PITT", "MOMENT"}, "Inflow of the trim and response: steady Pitt-Peters or momentum.")
                     .def("PITT"),
                 choice("ROTOR", {"NO", "YES"}, "Also the exponents of all N blades coupled through the states.")
-                    .def("NO")}});
+                    .def("NO"),
+                integer("HARMS", "Peters-He: the highest harmonic m of the states.").def("3").ge(0).le(12),
+                integer("POWER", "Peters-He: the highest power of r of the shapes (n - 1 <= POWER).").def("3").ge(0).le(12)}});
 
   r.push_back({"AIRSTAT", "Attached-flow airfoil states (indicial lift) in the stability analysis.",
                "MODEL JONES adds the attached-flow unsteady lift of thin-airfoil theory in state-space form to the blade "

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <fmt/format.h>
 
+#include "aero/peters_he.hpp"
 #include "solve/fourier.hpp"
 
 namespace imra::report {
@@ -214,11 +215,24 @@ void dynamic_inflow_listing(std::ostringstream& o, const solve::FlightPoint& p) 
   o << fmt::format("    mean loads C_T, C_c, C_s {:14.6e} {:14.6e} {:14.6e}\n", d.mean_loads[0], d.mean_loads[1],
                    d.mean_loads[2]);
   if (!d.harmonics.empty())
-    o << "    pN/rev inflow, not carried by the response (amplitudes; (i pN M + L^-1) w = C_pN):\n";
+    o << "    pN/rev inflow, not carried by the response (Pitt-Peters amplitudes; (i pN M + L^-1) w = C_pN):\n";
   for (const auto& h : d.harmonics)
     o << fmt::format("    {:3d}/rev  loads {:12.4e} {:12.4e} {:12.4e}   states {:12.4e} {:12.4e} {:12.4e}\n", h.order,
                      std::abs(h.loads[0]), std::abs(h.loads[1]), std::abs(h.loads[2]), std::abs(h.states[0]),
                      std::abs(h.states[1]), std::abs(h.states[2]));
+  if (d.spec.model == model::DynamicInflowModel::PetersHe) {
+    // The stability's states (doc/theory/peters-he-inflow.md): Peters-He about the same flow.
+    const aero::FiniteStateInflow& ph = d.equations.model;
+    o << fmt::format("    stability states: Peters-He, harmonics 0..{}, shapes to r^{}: {} states\n", d.spec.harmonics,
+                     d.spec.highest_power, ph.size());
+    o << "      state   M (diagonal)   tau_ref (closure's mean drive)\n";
+    for (int j = 0; j < ph.size(); ++j)
+      o << fmt::format("      {:<7} {:14.6e} {:14.6e}\n", ph.states[static_cast<size_t>(j)].label, ph.apparent_mass(j, j),
+                       d.equations.reference[j]);
+    o << "    Peters-He free-inflow exponents (per rev)";
+    for (const auto& e : aero::free_inflow_exponents(ph)) o << fmt::format("  {:.6f}{:+.6f}i", e.real(), e.imag());
+    o << "\n";
+  }
 }
 
 // DYNINF ROTOR YES: the exponents of all N blades through the inflow states, one row per mode and
@@ -271,6 +285,30 @@ nlohmann::json rotor_inflow_json(const solve::RotorInflowStability& s) {
   return {{"blades", s.blades}, {"states", s.states}, {"groups", groups}, {"all", all}};
 }
 
+// The states the stability analysis carries (Pitt-Peters or Peters-He): labels, M, L^-1, the closure's
+// mean drive and the free inflow's exponents.
+nlohmann::json stability_model_json(const solve::DynamicInflowPoint& d) {
+  const aero::FiniteStateInflow& m = d.equations.model;
+  nlohmann::json M = nlohmann::json::array(), Li = nlohmann::json::array(), ex = nlohmann::json::array();
+  for (int j = 0; j < m.size(); ++j) {
+    M.push_back(m.apparent_mass(j, j));
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < m.size(); ++k) row.push_back(m.gain_inverse(j, k));
+    Li.push_back(row);
+  }
+  for (const auto& e : aero::free_inflow_exponents(m)) ex.push_back({{"real", e.real()}, {"imag", e.imag()}});
+  nlohmann::json j{{"name", d.spec.model == model::DynamicInflowModel::PetersHe ? "Peters-He" : "Pitt-Peters"},
+                   {"states", m.labels()},
+                   {"M_diagonal", M},
+                   {"L_inverse", Li},
+                   {"drive_reference", std::vector<double>(d.equations.reference.data(),
+                                                           d.equations.reference.data() + d.equations.reference.size())},
+                   {"free_inflow_exponents", ex}};
+  if (d.spec.model == model::DynamicInflowModel::PetersHe)
+    j["harmonics"] = d.spec.harmonics, j["highest_power"] = d.spec.highest_power;
+  return j;
+}
+
 nlohmann::json dynamic_inflow_json(const solve::DynamicInflowPoint& d) {
   const aero::PittPeters& m = d.model;
   auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v[0], v[1], v[2]}); };
@@ -307,7 +345,8 @@ nlohmann::json dynamic_inflow_json(const solve::DynamicInflowPoint& d) {
           {"trim_states", vec(d.trim_states)},
           {"steady_states", vec(d.steady_states)},
           {"mean_loads", vec(d.mean_loads)},
-          {"pn_harmonics", pn}};
+          {"pn_harmonics", pn},
+          {"stability_model", stability_model_json(d)}};
 }
 }  // namespace
 
@@ -453,9 +492,10 @@ int forward_flight_listing(std::ostringstream& o, const model::AnalysisCase& ac,
     }
   }
   if (ff.dynamic_inflow.active()) {
-    heading(o, std::to_string(n++) +
-                   ". DYNAMIC INFLOW (Pitt-Peters states lambda_0, lambda_1c, lambda_1s of the stability analysis)");
-    o << "  M lambda' + L^-1 lambda = C - C_ref; perturbations about the trim's inflow (doc/theory/dynamic-inflow.md)\n";
+    heading(o, std::to_string(n++) + (ff.dynamic_inflow.model == model::DynamicInflowModel::PetersHe
+                                           ? ". DYNAMIC INFLOW (Pitt-Peters diagnostics; Peters-He states of the stability analysis)"
+                                           : ". DYNAMIC INFLOW (Pitt-Peters states lambda_0, lambda_1c, lambda_1s of the stability analysis)"));
+    o << "  M a' + L^-1 a = tau - tau_ref; perturbations about the trim's inflow (doc/theory/dynamic-inflow.md)\n";
     for (const auto& p : r.points)
       if (p.inflow) dynamic_inflow_listing(o, p);
   }

@@ -405,7 +405,7 @@ void BladeEquations::strip_drive(const LoadPoint& p, const double* z, double psi
     const double t = s.sine ? std::sin(a) : std::cos(a), dt = s.sine ? h * std::cos(a) : -h * std::sin(a);
     double w = 0.0, dw = 0.0;  // w_j(r) and its slope by Horner's rule
     for (auto i = s.drive.size(); i-- > 0;) dw = dw * r + w, w = w * r + s.drive[i];
-    const double kj = k * (s.harmonic == 0 ? q.thrust_weight : q.moment_weight);
+    const double kj = k * q.harmonic_weight(s.harmonic);
     c[j] = kj * w * t;
     const double dX = kj * (dw * drdX * t + w * dt * dpdX), dY = kj * (dw * drdY * t + w * dt * dpdY);
     dc(j, 0) = dY, dc(j, 1) = dX * frame_.ez[0], dc(j, 2) = dX * frame_.ex[0];  // d/dv, d/dw, d/du

@@ -4,6 +4,7 @@
 #include <complex>
 #include <stdexcept>
 
+#include "aero/peters_he.hpp"
 
 namespace imra::solve {
 
@@ -16,11 +17,20 @@ Eigen::Vector2d closure_weights(model::InflowClosure c, int n) {
   return {0.0, 0.0};
 }
 
+int closure_group(model::InflowClosure c) {
+  switch (c) {
+    case model::InflowClosure::Coincident: return -1;
+    case model::InflowClosure::Collective: return 0;
+    case model::InflowClosure::Cyclic: return 1;
+  }
+  return -1;
+}
+
 aero::FiniteStateInflow dynamic_inflow_model(const model::DynamicInflowSpec& spec, const aero::DiskFlow& flow) {
   aero::FiniteStateInflow m;
   switch (spec.model) {
     case model::DynamicInflowModel::PittPeters: m = aero::pitt_peters_states(aero::pitt_peters(flow)); break;
-    case model::DynamicInflowModel::PetersHe: throw std::invalid_argument("dynamic_inflow_model: Peters-He: not yet");
+    case model::DynamicInflowModel::PetersHe: m = aero::peters_he(flow, spec.harmonics, spec.highest_power); break;
     case model::DynamicInflowModel::None: throw std::invalid_argument("dynamic_inflow_model: no model");
   }
   m.apparent_mass *= spec.mass_scale;
@@ -107,6 +117,8 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
   p.equations.model = dynamic_inflow_model(spec, {mu, in.total(), in.lambda_induced});
   p.equations.thrust_weight = k[0];
   p.equations.moment_weight = k[1];
+  p.equations.blades = N;
+  p.equations.group = closure_group(spec.closure);
   p.equations.reference = Eigen::VectorXd::Zero(p.equations.size());
   FlightState g = f;
   g.inflow_states = p.equations;

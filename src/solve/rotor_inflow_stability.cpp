@@ -109,6 +109,7 @@ RotorInflowStability rotor_inflow_stability(const BladeEquations& eq, const Flig
   FlightState one = f, none = f;
   one.inflow_states.thrust_weight = one.inflow_states.moment_weight = 1.0;
   none.inflow_states.thrust_weight = none.inflow_states.moment_weight = 0.0;
+  one.inflow_states.group = none.inflow_states.group = -1;  // each blade drives every harmonic
   const PeriodicInterpolant A1(state_matrices(eq, one, r, o.parallel));
   const PeriodicInterpolant A0(state_matrices(eq, none, r, o.parallel));
 
