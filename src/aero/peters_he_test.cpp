@@ -283,7 +283,6 @@ TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
     return Eigen::Index{0};
   };
   int checked = 0;
-  double worst = 0.0;
   for (const auto& [id, v] : t.values) {
     if (id.rfind("tol_", 0) == 0) continue;
     int deg = 0, r = 0, j = 0, m = 0, n = 0;
@@ -294,11 +293,9 @@ TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
     const double tol = t.values.at("tol_" + id).value;
     const double got = L(find(r, j, sine), find(m, n, sine));
     EXPECT_NEAR(got, v.value, tol) << id;
-    worst = std::max(worst, std::abs(got - v.value));
     ++checked;
   }
   EXPECT_EQ(checked, 3 * (6 * 5 + 4 * 3));
-  RecordProperty("worst", std::to_string(worst));
 }
 
 // The free inflow M a' + L^-1 a = 0 is stable at every skew: for the truncations (2, 2), (4, 4), (6, 6)
