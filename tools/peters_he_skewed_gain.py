@@ -5,7 +5,8 @@ to each point of the disk, then projected on the pressure modes (the Galerkin of
 reference/peters_he_skewed_gain.csv: for each skew, entry and a tolerance (4 times the change between two
 quadrature resolutions, at least 2e-6).
 
-Run: nice -n 19 python3 tools/peters_he_skewed_gain.py  (about 10-20 minutes; sympy and mpmath only)."""
+Run: nice -n 19 python3 tools/peters_he_skewed_gain.py  (about 10-20 minutes; sympy and mpmath only);
+with --moments it prints instead the Pitt-Peters moments of the same inflow (section 8.2 of the doc)."""
 import math
 import os
 import sys
@@ -112,7 +113,32 @@ COLUMNS = [((0, 1), False), ((0, 3), False), ((1, 2), False), ((2, 3), False), (
            ((1, 2), True), ((2, 3), True), ((3, 4), True)]
 
 
+def pitt_peters_moments(deg, nr=16, npsi=24, nt=28):
+    """The same stream-line inflow of the elliptic (0,1) mode projected with Pitt-Peters' moment weights:
+    lambda_0 = (1/pi) int lambda dA, lambda_1c = (4/pi) int lambda r cos psi dA, per C_T / V
+    (tau_P = (sqrt 3 / 2) C_T), against Peters & HaQuang's 1/2 and (15 pi / 64) tan(chi / 2)."""
+    chi = math.radians(deg)
+    nus, wn = gauss(nr)
+    line = gauss(nt)
+    l0 = l1c = 0.0
+    for nu, w in zip(nus, wn):
+        rr = math.sqrt(1 - nu * nu)
+        for k in range(npsi):
+            psi = 2 * math.pi * (k + 0.5) / npsi
+            lam = inflow(0, 1, False, chi, rr * math.cos(psi), rr * math.sin(psi), line) * math.sqrt(3) / 2
+            dA = w * nu * 2 * math.pi / npsi
+            l0 += lam * dA / math.pi
+            l1c += lam * rr * math.cos(psi) * dA * 4 / math.pi
+    X = math.tan(chi / 2)
+    print("chi = %d deg: moment lambda_0 = %.6f (Pitt-Peters 0.5), lambda_1c / X = %.6f (Pitt-Peters 15 pi/64 = %.6f,"
+          " 3 pi/8 = %.6f)" % (deg, l0, l1c / X, 15 * math.pi / 64, 3 * math.pi / 8))
+
+
 def main():
+    if "--moments" in sys.argv:
+        for deg in (30, 60, 80):
+            pitt_peters_moments(deg)
+        return 0
     out = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "reference", "peters_he_skewed_gain.csv")
     lines = [
         "# title: Peters-He gain Lhat(chi) of the skewed wake by a second method (no closed form used)",
