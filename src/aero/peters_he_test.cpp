@@ -301,7 +301,7 @@ TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
 // The free inflow M a' + L^-1 a = 0 is stable at every skew: for the truncations (2, 2), (4, 4), (6, 6)
 // (6, 15, 28 states) at chi = 0 .. 89 deg (mu = lambda tan chi), every exponent has Re < 0 (a property,
 // as Pitt-Peters' FreeInflowIsStableAtEverySkew checks for the three states; measured: the least damped
-// Re / V is -2.006 for every truncation of these, at chi = 0).
+// Re / V is -2.006 for each of these, at chi = 0).
 TEST(PetersHe, FreeInflowIsStableAtEverySkew) {
   for (int P : {2, 4, 6}) {
     double worst = -1e300;
