@@ -283,7 +283,6 @@ TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
     return Eigen::Index{0};
   };
   int checked = 0;
-  double worst = 0.0;
   for (const auto& [id, v] : t.values) {
     if (id.rfind("tol_", 0) == 0) continue;
     int deg = 0, r = 0, j = 0, m = 0, n = 0;
@@ -294,17 +293,15 @@ TEST(PetersHe, SkewedGainIsTheStreamLineIntegralOfThePressure) {
     const double tol = t.values.at("tol_" + id).value;
     const double got = L(find(r, j, sine), find(m, n, sine));
     EXPECT_NEAR(got, v.value, tol) << id;
-    worst = std::max(worst, std::abs(got - v.value));
     ++checked;
   }
   EXPECT_EQ(checked, 3 * (6 * 5 + 4 * 3));
-  RecordProperty("worst", std::to_string(worst));
 }
 
 // The free inflow M a' + L^-1 a = 0 is stable at every skew: for the truncations (2, 2), (4, 4), (6, 6)
 // (6, 15, 28 states) at chi = 0 .. 89 deg (mu = lambda tan chi), every exponent has Re < 0 (a property,
 // as Pitt-Peters' FreeInflowIsStableAtEverySkew checks for the three states; measured: the least damped
-// Re / V is -2.006 for every truncation of these, at chi = 0).
+// Re / V is -2.006 for each of these, at chi = 0).
 TEST(PetersHe, FreeInflowIsStableAtEverySkew) {
   for (int P : {2, 4, 6}) {
     double worst = -1e300;
