@@ -89,7 +89,7 @@ std::vector<std::string> pitt_peters_labels();  // INFL0, INFL1C, INFL1S
 // perturbations a of a finite-state model (Pitt–Peters, Peters–He) about the trim's inflow, with
 //   M a' + L^-1 a = tau(psi) - tau_ref,
 // tau closed from the one blade's aerodynamic thrust per unit span f(r) at its azimuth psi (per
-// rho pi R^3 (Omega R)^2):
+// rho pi R^2 (Omega R)^2 per unit of r):
 //   tau_j = k_j int_0^1 f(r) w_j(r) t_j(psi) dr,  k_j = k_T for m_j = 0, k_M for m_j > 0
 // (doc/theory/dynamic-inflow.md, "Closing the single-blade problem").
 struct InflowStateEquations {

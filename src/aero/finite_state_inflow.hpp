@@ -8,8 +8,8 @@
 //   lambda_i(r, psi) = sum_j a_j phi_j(r) t_j(psi),   t_j = cos(m_j psi) or sin(m_j psi),      (2)
 // driven by the blades' normal (thrust) loads through
 //   tau_j = sum_q int_0^1 f_q(r) w_j(r) t_j(psi_q) dr,                                         (3)
-// f_q the aerodynamic thrust per unit span of blade q at its azimuth psi_q, per rho pi R^3 (Omega R)^2
-// (so that sum_q int f_q dr is C_T). phi_j and w_j are polynomials in r. Pitt–Peters is K = 3,
+// f_q the aerodynamic thrust of blade q per unit of nondimensional span r, per rho pi R^2 (Omega R)^2,
+// at its azimuth psi_q (so that sum_q int f_q dr is C_T). phi_j and w_j are polynomials in r. Pitt–Peters is K = 3,
 // phi = w = (1, r, r), m = (0, 1, 1): tau = (C_T, C_c, C_s). (doc/theory/dynamic-inflow.md,
 // doc/theory/peters-he-inflow.md)
 #include <string>

@@ -144,7 +144,8 @@ inline const ChoiceTable<model::InflowClosure>& inflow_closure_choices() {
                                                    "CLOSURE",
                                                    {{"CYCLIC", model::InflowClosure::Cyclic},
                                                     {"COLLECT", model::InflowClosure::Collective},
-                                                    {"COINC", model::InflowClosure::Coincident}}};
+                                                    {"COINC", model::InflowClosure::Coincident},
+                                                    {"DIFFER", model::InflowClosure::Differential}}};
   return t;
 }
 

@@ -120,6 +120,11 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
     di.rotor = d->text("ROTOR") == "YES";
     di.harmonics = static_cast<int>(d->integer("HARMS"));
     di.highest_power = static_cast<int>(d->integer("POWER"));
+    if (di.active() && di.closure == model::InflowClosure::Differential && ac.rotor.n_blades % 2 != 0)
+      diag.error((*d)["CLOSURE"].where,
+                 d->describe("CLOSURE") + " = DIFFER needs an even number of blades (the rotor has " +
+                     std::to_string(ac.rotor.n_blades) + "): an odd rotor has no differential group",
+                 (*d)["CLOSURE"].width);
     // Harmonic m's lowest shape is phi_(m+1)^m, of power r^m (doc/theory/peters-he-inflow.md).
     if (di.model == model::DynamicInflowModel::PetersHe && di.harmonics > di.highest_power)
       diag.error((*d)["HARMS"].where,

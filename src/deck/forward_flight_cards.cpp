@@ -93,7 +93,10 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "the card, the states perturbations about it. "
                "CLOSURE: how the rotor loads are made from the one blade's thrust T and flap moment m at its azimuth "
                "psi, C = (k_T T, k_M m cos psi, k_M m sin psi): CYCLIC (0, N/2), the cyclic mode group (regressive and "
-               "progressive modes); COLLECT (N, 0), the collective group; COINC (N, N), N blades at the same azimuth. "
+               "progressive modes); COLLECT (N, 0), the collective group; COINC (N, N), N blades at the same azimuth; "
+               "DIFFER (0, N), the differential group (an even number of blades). With more harmonics (PETERS) a "
+               "group's closure drives only the states of harmonics m = +-p (mod N), p its interblade phase "
+               "number (0 collective, 1 cyclic, N/2 differential; COINC every harmonic). "
                "MSCALE multiplies the apparent mass M (1: Pitt-Peters; small values approach the quasi-static "
                "inflow). ROTOR YES adds the exact closure beside the single-blade one: the Floquet exponents of all "
                "N blades (each the response shifted by 2 pi k / N) coupled through the three states, 2 n N + 3 of "
@@ -110,7 +113,7 @@ void declare_forward_flight_cards(std::vector<CardSpec>& r) {
                "perturbations about it. Default: no card, no inflow states.",
                CardKind::Data, false, 0,
                {choice("MODEL", {"NONE", "PITT", "PETERS"}, "Dynamic inflow model.").def("NONE"),
-                choice("CLOSURE", {"CYCLIC", "COLLECT", "COINC"}, "Rotor loads from the one blade's (mode group).")
+                choice("CLOSURE", {"CYCLIC", "COLLECT", "COINC", "DIFFER"}, "Rotor loads from the one blade's (mode group).")
                     .def("CYCLIC"),
                 real("MSCALE", D::None, "Factor on the model's apparent mass M.").def("1.0").gt(0).le(10),
                 choice("BASE", {"PITT", "MOMENT"}, "Inflow of the trim and response: steady Pitt-Peters or momentum.")

@@ -89,7 +89,7 @@ struct HubLoadsSpec {
 //   Collective (N, 0):                 the collective mode group (all blades alike; exact in hover);
 //   Cyclic     (0, N / 2):             the cyclic mode group (exact in the quasi-static hover limit).
 enum class DynamicInflowModel { None, PittPeters, PetersHe };
-enum class InflowClosure { Coincident, Collective, Cyclic };
+enum class InflowClosure { Coincident, Collective, Cyclic, Differential };
 struct DynamicInflowSpec {
   DynamicInflowModel model = DynamicInflowModel::None;
   InflowClosure closure = InflowClosure::Cyclic;
@@ -110,6 +110,7 @@ inline const char* inflow_closure_name(InflowClosure c) {
     case InflowClosure::Coincident: return "coincident blades (k_T = N, k_M = N)";
     case InflowClosure::Collective: return "collective group (k_T = N, k_M = 0)";
     case InflowClosure::Cyclic: return "cyclic group (k_T = 0, k_M = N/2)";
+    case InflowClosure::Differential: return "differential group (k_T = 0, k_M = N)";
   }
   return "?";
 }

@@ -13,15 +13,17 @@ Eigen::Vector2d closure_weights(model::InflowClosure c, int n) {
     case model::InflowClosure::Coincident: return {n, n};
     case model::InflowClosure::Collective: return {n, 0.0};
     case model::InflowClosure::Cyclic: return {0.0, 0.5 * n};
+    case model::InflowClosure::Differential: return {0.0, n};
   }
   return {0.0, 0.0};
 }
 
-int closure_group(model::InflowClosure c) {
+int closure_group(model::InflowClosure c, int n) {
   switch (c) {
     case model::InflowClosure::Coincident: return -1;
     case model::InflowClosure::Collective: return 0;
     case model::InflowClosure::Cyclic: return 1;
+    case model::InflowClosure::Differential: return n / 2;
   }
   return -1;
 }
@@ -118,7 +120,7 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
   p.equations.thrust_weight = k[0];
   p.equations.moment_weight = k[1];
   p.equations.blades = N;
-  p.equations.group = closure_group(spec.closure);
+  p.equations.group = closure_group(spec.closure, N);
   p.equations.reference = Eigen::VectorXd::Zero(p.equations.size());
   FlightState g = f;
   g.inflow_states = p.equations;

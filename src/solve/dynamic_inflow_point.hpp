@@ -56,9 +56,9 @@ Eigen::Vector3d mean_inflow_loads(const BladeEquations& eq, const FlightState& f
 // inflow of the mean loads C (aero::steady_pitt_peters), max over the three states, per lambda_ref.
 double steady_inflow_mismatch(const FlightState& f, const Eigen::Vector3d& C, double lambda_ref);
 
-// The interblade phase group of a closure (aero::InflowStateEquations::group): collective 0, cyclic 1,
-// coincident -1 (every harmonic).
-int closure_group(model::InflowClosure c);
+// The interblade phase group of a closure for N blades (aero::InflowStateEquations::group): collective 0,
+// cyclic 1, differential N / 2, coincident -1 (every harmonic).
+int closure_group(model::InflowClosure c, int n_blades);
 
 // The closure weights (k_T, k_M) of a closure for N blades.
 Eigen::Vector2d closure_weights(model::InflowClosure c, int n_blades);
