@@ -213,4 +213,29 @@ TEST(MagnusTransition, FourthAndSixthOrderAndAgreesWithAdamsOnThePeriodicChain) 
   }
 }
 
+// A coupling that all but vanishes at psi = 0 (a drive by sin psi, here its round-off 1e-18): the
+// balancing is of the magnitudes over the period, so the state's scale is not pushed to the limits
+// by the one azimuth, and Magnus meets its tolerance with Adams' transition matrix (a second method).
+// Balancing on A(0) alone scaled the first state by 2^-256 and no step count met the tolerance.
+TEST(MagnusTransition, BalancingOverThePeriodWhenACouplingVanishesAtZero) {
+  const PeriodicMatrix A = [](double psi, Eigen::MatrixXd& M) {
+    M.resize(3, 3);
+    const double s = std::sin(psi) + 1e-18 * std::cos(psi);
+    M << -0.2, 40.0 * s, 0.0,  //
+        1.0 - 0.3 * std::sin(psi), -0.3, 1.0,  //
+        0.0, -4.0, -0.1;
+  };
+  OdeOptions tight;
+  tight.relative_tolerance = 1e-13;
+  tight.absolute_tolerance = 1e-15;
+  const std::vector<double> t{2.0 * std::numbers::pi};
+  const TransitionHistory ref = transition_history(A, 3, t, tight, 1, {.column_blocks = 3, .newton = true});
+  OdeOptions o;
+  o.relative_tolerance = 1e-10;
+  o.absolute_tolerance = 1e-12;
+  const TransitionHistory m = magnus_transition_history(A, 3, t, o);
+  EXPECT_LT((m.phi.back() - ref.phi.back()).cwiseAbs().maxCoeff(), 1e-9 * ref.phi.back().cwiseAbs().maxCoeff());
+  EXPECT_LE(m.steps_per_period, 1024);
+}
+
 }  // namespace imra::solve
