@@ -40,9 +40,13 @@ FloquetModeContent floquet_mode_content(const CharacteristicExponent& c, const s
   }
   // Harmonics h = -floor((K-1)/2) .. floor(K/2) by the discrete Fourier transform.
   const int h0 = -((K - 1) / 2);
-  Eigen::MatrixXcd F(K, K);  // F(k, j): exp(-i h_j psi_k) / K
-  for (int k = 0; k < K; ++k)
-    for (int j = 0; j < K; ++j) F(k, j) = std::polar(1.0 / K, -(h0 + j) * two_pi * k / K);
+  // F(k, j): exp(-i h_j psi_k) / K, built once per K and thread (every exponent of a point has the same K).
+  static thread_local Eigen::MatrixXcd F;
+  if (F.rows() != K) {
+    F.resize(K, K);
+    for (int k = 0; k < K; ++k)
+      for (int j = 0; j < K; ++j) F(k, j) = std::polar(1.0 / K, -(h0 + j) * two_pi * k / K);
+  }
   const Eigen::MatrixXcd P = p * F;  // P(state, j): the amplitude of harmonic h0 + j
   // Energy per state group and harmonic (F2).
   const int groups = weights.groups;
