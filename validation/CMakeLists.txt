@@ -14,6 +14,18 @@ set(IMRA_VALIDATION_OUT ${CMAKE_BINARY_DIR}/validation)
 file(GLOB IMRA_CASES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/cases/*)
 file(GLOB IMRA_REGRESSION_CASES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/regression/*)
 set(IMRA_CASE_TESTS "")
+# Every case keeps its decks' results as results/<deck stem>.json (for the figures and comparisons),
+# so no two case decks may share a stem: one would overwrite the other's results.
+file(GLOB IMRA_CASE_DECKS ${CMAKE_CURRENT_SOURCE_DIR}/cases/*/*.deck ${CMAKE_CURRENT_SOURCE_DIR}/regression/*/*.deck)
+set(IMRA_DECK_STEMS "")
+foreach(deck ${IMRA_CASE_DECKS})
+  get_filename_component(stem ${deck} NAME_WE)
+  if(stem IN_LIST IMRA_DECK_STEMS)
+    message(FATAL_ERROR "validation: two case decks are named ${stem}.deck (one is ${deck}); their results "
+                        "would overwrite each other in results/${stem}.json: rename one")
+  endif()
+  list(APPEND IMRA_DECK_STEMS ${stem})
+endforeach()
 foreach(case_dir ${IMRA_CASES} ${IMRA_REGRESSION_CASES})
   if(NOT EXISTS ${case_dir}/case.txt)
     continue()
