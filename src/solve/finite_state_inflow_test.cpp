@@ -141,6 +141,27 @@ TEST(FiniteStateInflow, DriveJacobianIsItsCentralDifferences) {
   EXPECT_LT((A - Af).cwiseAbs().maxCoeff(), 1e-7 * A.cwiseAbs().maxCoeff());
 }
 
+// The same inflow rows of A on STRUCT JACOBIAN FD (the drive's Jacobian by central differences of
+// inflow_drive in (y, y', y'')) as by the local pass, for the synthetic model on the explicit path: two
+// routes to one derivative, within the central differences' error.
+TEST(FiniteStateInflow, DriveJacobianOfTheFiniteDifferencePathIsTheLocalPass) {
+  const test::Blade b = test::baseline();
+  const aero::FiniteStateInflow m = synthetic_model();
+  const FlightState f = flight_with(b, m);
+  model::StructuralOptions so;
+  so.path = model::StructuralPath::Explicit;
+  so.jacobian = model::JacobianMethod::FiniteDifference;
+  AeroOptions ao;
+  ao.inflow_states = labels(m);
+  const BladeEquations fd(b.rotor, b.modes, b.basis, 8, so, ao), local = equations(b, labels(m));
+  const int n = local.size(), K = m.size();
+  const Deflected d = deflected(n);
+  const Eigen::VectorXd x = local.state(d.y, d.yd, Eigen::VectorXd::LinSpaced(K, 0.01, -0.01));
+  const Eigen::MatrixXd a = local.state_jacobian(x, 2.1, f).middleRows(2 * n, K);
+  const Eigen::MatrixXd c = fd.state_jacobian(x, 2.1, f).middleRows(2 * n, K);
+  EXPECT_LT((a - c).cwiseAbs().maxCoeff(), 1e-8 * a.cwiseAbs().maxCoeff());  // measured 3e-10
+}
+
 // Every extra-state block passes the zero-state check: the synthetic model's states and airfoil
 // states at rest are the blade without them, to the last bit.
 TEST(FiniteStateInflow, ZeroStatesAreTheBladeWithoutThem) {
