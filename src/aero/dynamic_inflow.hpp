@@ -103,8 +103,9 @@ struct InflowStateEquations {
   int group = -1, blades = 0;
   // k_j of a state of harmonic m: with a group, zero outside it and inside k_T for the collective group
   // (m = 0, N, 2N, ...), k_M for the others; without one, k_T for m = 0 and k_M for m > 0.
+  // (A one-bladed rotor has one group: every harmonic, as without one.)
   double harmonic_weight(int m) const {
-    if (group >= 0 && blades > 0) {
+    if (group >= 0 && blades > 1) {
       const int r = m % blades, p = group % blades;
       if (r != p && r != (blades - p) % blades) return 0.0;
       return p == 0 ? thrust_weight : moment_weight;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <complex>
+
 #include <cmath>
 #include <numbers>
 
@@ -142,6 +144,38 @@ TEST(PittPeters, TrimFormEqualsTheFullSteadySolve) {
   EXPECT_NEAR(steady_pitt_peters_thrust_residual(0.0, 0.0, 0.05, 0.006, 0.0),
               Inflow::glauert_residual(0.006, 0.0, 0.0, 0.05, 0.05), 1e-16);
   EXPECT_THROW(steady_pitt_peters_harmonics(0.0, 0.0, 0.0, 0.0, 0.0), std::invalid_argument);
+}
+
+// The closure's weight of harmonic m (InflowStateEquations::harmonic_weight) against its definition:
+// N blades of interblade group p, blade q's loads e^{2 pi i p q / N} times blade 0's, drive harmonic m of
+// the fixed frame by sum_q e^{2 pi i p q / N} e^{-+ 2 pi i m q / N}, nonzero exactly when m = +-p (mod N)
+// (summed numerically here); where it is nonzero the weight is k_T for the collective group and k_M
+// for the others. For N = 2..5, every group the closures use (0, 1, N/2) and m = 0..2N.
+TEST(InflowClosure, HarmonicWeightIsTheGroupsFourierSum) {
+  for (int N = 2; N <= 5; ++N)
+    for (int p : {0, 1, N / 2}) {
+      if (p == N / 2 && N % 2 != 0) continue;
+      InflowStateEquations q;
+      q.thrust_weight = 3.0, q.moment_weight = 7.0, q.group = p, q.blades = N;
+      for (int m = 0; m <= 2 * N; ++m) {
+        std::complex<double> plus = 0.0, minus = 0.0;
+        for (int k = 0; k < N; ++k) {
+          plus += std::polar(1.0, 2 * M_PI * (p + m) * k / N);
+          minus += std::polar(1.0, 2 * M_PI * (p - m) * k / N);
+        }
+        const bool driven = std::abs(plus) > 1e-9 || std::abs(minus) > 1e-9;
+        const double expected = driven ? (p == 0 ? 3.0 : 7.0) : 0.0;
+        EXPECT_EQ(q.harmonic_weight(m), expected) << "N " << N << " p " << p << " m " << m;
+      }
+    }
+  // Without a group (COINC, and the rotor's own closure), or on one blade: k_T for m = 0, k_M above.
+  InflowStateEquations all;
+  all.thrust_weight = 3.0, all.moment_weight = 7.0;
+  EXPECT_EQ(all.harmonic_weight(0), 3.0);
+  EXPECT_EQ(all.harmonic_weight(5), 7.0);
+  all.group = 1, all.blades = 1;
+  EXPECT_EQ(all.harmonic_weight(0), 3.0);
+  EXPECT_EQ(all.harmonic_weight(2), 7.0);
 }
 
 }  // namespace imra::aero

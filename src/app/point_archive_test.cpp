@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "aero/peters_he.hpp"
+
 #include <stdexcept>
 
 namespace imra::app {
@@ -66,9 +68,12 @@ TEST(PointArchive, OptionalResultsTravel) {
   d.spec.model = model::DynamicInflowModel::PittPeters, d.spec.closure = model::InflowClosure::Collective;
   d.spec.steady_base = false, d.spec.rotor = true, d.spec.mass_scale = 0.5;
   d.model = aero::pitt_peters({0.2, 0.03, 0.02});
-  d.equations.model = aero::pitt_peters_states(d.model);
-  d.equations.reference = Eigen::Vector3d(1e-3, 2e-5, -3e-5), d.equations.thrust_weight = 4;
-  d.spec.harmonics = 3, d.spec.highest_power = 5;
+  // The stability's states: a Peters-He model (any finite-state model's fields) with its closure group.
+  d.spec.model = model::DynamicInflowModel::PetersHe;
+  d.equations.model = aero::peters_he({0.2, 0.03, 0.02}, 2, 3);
+  d.equations.reference = Eigen::VectorXd::LinSpaced(d.equations.model.size(), 1e-3, -1e-3);
+  d.equations.thrust_weight = 4, d.equations.moment_weight = 2, d.equations.group = 2, d.equations.blades = 4;
+  d.spec.harmonics = 2, d.spec.highest_power = 3;
   d.mean_loads = {5e-3, 1e-6, 2e-6}, d.trim_states = {0.02, 0.01, 0.0}, d.steady_states = {0.021, 0.011, 1e-4};
   a.inflow = d;
   solve::RotorInflowStability r;
@@ -89,6 +94,29 @@ TEST(PointArchive, OptionalResultsTravel) {
   EXPECT_FALSE(back[0].inflow->spec.steady_base);
   EXPECT_EQ(back[0].inflow->model.L, d.model.L);
   EXPECT_EQ(back[0].inflow->steady_states, d.steady_states);
+  // Every field of the stability's states, explicitly (a field left out of both the writer and the
+  // reader would still round-trip the bytes).
+  const aero::InflowStateEquations& q = back[0].inflow->equations;
+  EXPECT_EQ(back[0].inflow->spec.model, model::DynamicInflowModel::PetersHe);
+  EXPECT_EQ(back[0].inflow->spec.harmonics, 2);
+  EXPECT_EQ(back[0].inflow->spec.highest_power, 3);
+  EXPECT_EQ(q.group, 2);
+  EXPECT_EQ(q.blades, 4);
+  EXPECT_EQ(q.thrust_weight, 4.0);
+  EXPECT_EQ(q.moment_weight, 2.0);
+  EXPECT_EQ(q.reference, d.equations.reference);
+  EXPECT_EQ(q.model.apparent_mass, d.equations.model.apparent_mass);
+  EXPECT_EQ(q.model.gain_inverse, d.equations.model.gain_inverse);
+  EXPECT_EQ(q.model.hub_loads_drive, d.equations.model.hub_loads_drive);
+  ASSERT_EQ(q.model.size(), d.equations.model.size());
+  for (int j = 0; j < q.model.size(); ++j) {
+    const auto &x = q.model.states[static_cast<size_t>(j)], &y = d.equations.model.states[static_cast<size_t>(j)];
+    EXPECT_EQ(x.harmonic, y.harmonic);
+    EXPECT_EQ(x.sine, y.sine);
+    EXPECT_EQ(x.shape, y.shape);
+    EXPECT_EQ(x.drive, y.drive);
+    EXPECT_EQ(x.label, y.label);
+  }
   EXPECT_EQ(back[0].rotor_inflow->exponents[0].group_share, e.group_share);
   EXPECT_EQ(back[0].rotor_inflow->exponents[0].label, e.label);
   EXPECT_EQ(back[0].timing.point_cpu, 1.25);

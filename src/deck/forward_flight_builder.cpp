@@ -125,6 +125,11 @@ void build_forward_flight(const Deck& deck, const Nondimensionalizer& nd, model:
                  d->describe("CLOSURE") + " = DIFFER needs an even number of blades (the rotor has " +
                      std::to_string(ac.rotor.n_blades) + "): an odd rotor has no differential group",
                  (*d)["CLOSURE"].width);
+    for (const char* f : {"HARMS", "POWER"})
+      if (di.model != model::DynamicInflowModel::PetersHe && (*d)[f].given)
+        diag.warning((*d)[f].where,
+                     d->describe(f) + " is a Peters-He truncation: it is ignored with MODEL = " + d->text("MODEL"),
+                     (*d)[f].width);
     // Harmonic m's lowest shape is phi_(m+1)^m, of power r^m (doc/theory/peters-he-inflow.md).
     if (di.model == model::DynamicInflowModel::PetersHe && di.harmonics > di.highest_power)
       diag.error((*d)["HARMS"].where,

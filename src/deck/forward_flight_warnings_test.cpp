@@ -140,6 +140,12 @@ TEST(ForwardFlightWarnings, DynamicInflowWarnsWhereTheCardDoesLessThanItSays) {
   EXPECT_TRUE(mentions(moment, "stability analysis only"));
   const auto rotor = warnings_of(write(dir / "r.deck", deck_text(uniform + "DYNINF, PITT, , , , YES\n")));
   EXPECT_TRUE(mentions(rotor, "ROTOR) = YES needs the FLOQUET card"));
+  // The Peters-He truncation given with PITT does nothing; with PETERS it is the model's.
+  const auto harms = warnings_of(write(dir / "h.deck", deck_text(uniform + "FLOQUET\nDYNINF, PITT, , , , , 4\n")));
+  EXPECT_TRUE(mentions(harms, "HARMS) is a Peters-He truncation: it is ignored with MODEL = PITT"));
+  EXPECT_FALSE(mentions(harms, "POWER"));
+  const auto peters = warnings_of(write(dir / "ph.deck", deck_text(uniform + "FLOQUET\nDYNINF, PETERS, , , , , 4, 4\n")));
+  EXPECT_FALSE(mentions(peters, "truncation"));
 }
 
 }  // namespace

@@ -96,7 +96,7 @@ struct DynamicInflowSpec {
   double mass_scale = 1.0;  // factor on the apparent mass M (1: the model's; small: the quasi-static limit)
   // Peters–He (MODEL PETERS): the highest harmonic and the highest power of r of the shapes
   // (aero/peters_he.hpp, doc/theory/peters-he-inflow.md).
-  int harmonics = 2, highest_power = 3;
+  int harmonics = 3, highest_power = 3;
   // BASE PITT (true): the trim and the response fly on the steady Pitt–Peters inflow of the rotor's mean
   // aerodynamic loads, so the steady part of the inflow states is the trim's inflow; BASE MOMENT: on the
   // TRIM card's momentum inflow (UNIFORM or DREES), the states perturbations about it.

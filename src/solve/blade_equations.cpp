@@ -386,7 +386,7 @@ const aero::FiniteStateInflow& BladeEquations::inflow_model(const FlightState& f
   return f.inflow_states.model;
 }
 
-// doc/theory/dynamic-inflow.md, "The strip drive": the point at (X, Y) in the hub plane (rotating),
+// doc/theory/dynamic-inflow.md, "The strip drive", (10d): the point at (X, Y) in the hub plane (rotating),
 // r = |(X, Y)|, at the azimuth psi + atan2(Y, X); c_j = k_j w_j(r) t_j(psi_p) / (pi rho) (the thrust per unit
 // span f = F_z / (pi rho) in the code's units), and dc_j / d(v, w, u) from X = e + (x - e + u) ex_0 + w ez_0,
 // Y = v.
@@ -980,10 +980,12 @@ Eigen::Matrix<double, 3, 6> BladeEquations::inflow_load_map(double psi, const Fl
   const double c = std::cos(psi), s = std::sin(psi), k = 1.0 / (M_PI * rotor_.air_density);
   const auto& q = f.inflow_states;
   Eigen::Matrix<double, 3, 6> P = Eigen::Matrix<double, 3, 6>::Zero();
-  P(0, 2) = k * q.thrust_weight;
+  // The closure's weights of harmonics 0 and 1 (zero outside its interblade group).
+  const double kT = q.harmonic_weight(0), kM = q.harmonic_weight(1);
+  P(0, 2) = k * kT;
   // M_X = c M_x - s M_y,  M_Y = s M_x + c M_y.
-  P(1, 3) = -k * q.moment_weight * s, P(1, 4) = -k * q.moment_weight * c;
-  P(2, 3) = k * q.moment_weight * c, P(2, 4) = -k * q.moment_weight * s;
+  P(1, 3) = -k * kM * s, P(1, 4) = -k * kM * c;
+  P(2, 3) = k * kM * c, P(2, 4) = -k * kM * s;
   return P;
 }
 

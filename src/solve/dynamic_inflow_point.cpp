@@ -23,7 +23,9 @@ int closure_group(model::InflowClosure c, int n) {
     case model::InflowClosure::Coincident: return -1;
     case model::InflowClosure::Collective: return 0;
     case model::InflowClosure::Cyclic: return 1;
-    case model::InflowClosure::Differential: return n / 2;
+    case model::InflowClosure::Differential:
+      if (n % 2 != 0) throw std::invalid_argument("closure_group: an odd rotor has no differential group");
+      return n / 2;
   }
   return -1;
 }
@@ -89,7 +91,7 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
   p.spec = spec;
   const aero::Inflow& in = f.stream.inflow;
   const double mu = std::hypot(f.stream.mu_x, f.stream.mu_y);
-  p.model = aero::pitt_peters({mu, in.total(), in.lambda_induced});
+  p.model = aero::pitt_peters(disk_flow(f));
   p.model.M *= spec.mass_scale;
   p.trim_states = in.lambda_induced * Eigen::Vector3d(1.0, in.kx, in.ky);
 
@@ -116,7 +118,7 @@ DynamicInflowPoint dynamic_inflow_point(const BladeEquations& eq, const FlightSt
 
   // The stability's states: the model's M a' + L^-1 a = tau - tau_ref, tau_ref the closure's mean drive over
   // the response (so that a = 0 is the response's own inflow on average).
-  p.equations.model = dynamic_inflow_model(spec, {mu, in.total(), in.lambda_induced});
+  p.equations.model = dynamic_inflow_model(spec, disk_flow(f));
   p.equations.thrust_weight = k[0];
   p.equations.moment_weight = k[1];
   p.equations.blades = N;

@@ -50,6 +50,17 @@ FlightState flight_with(const test::Blade& b, const aero::FiniteStateInflow& m) 
   return f;
 }
 
+// The baseline blade with a root offset and a precone, so that the strip drive's position
+// X = e + (x - e + u) cos beta_p - w sin beta_p has every term.
+test::Blade offset_preconed_blade() {
+  test::Blade b = test::baseline();
+  b.rotor.root_offset = 0.05;
+  b.rotor.precone = 0.05;
+  b.modes = fem::rotating_modes(b.rotor, 8, 0.0);
+  b.basis = fem::select_modal_basis(b.modes, {});
+  return b;
+}
+
 // A deflected state (y, y', y'') of the blade.
 struct Deflected {
   Eigen::VectorXd y, yd, ydd;
@@ -117,9 +128,9 @@ TEST(FiniteStateInflow, StripDriveWithPittPetersShapesIsTheHubLoadsDrive) {
 
 // d tau / d(y, y', y'') of the strip drive (the local pass with the position's share) against central
 // differences of inflow_drive, and the whole inflow rows of A against central differences of the
-// state rate, for the synthetic model of harmonics up to 3.
+// state rate, for the synthetic model of harmonics up to 3, on a blade with root offset and precone.
 TEST(FiniteStateInflow, DriveJacobianIsItsCentralDifferences) {
-  const test::Blade b = test::baseline();
+  const test::Blade b = offset_preconed_blade();
   const aero::FiniteStateInflow m = synthetic_model();
   const BladeEquations eq = equations(b, labels(m));
   const FlightState f = flight_with(b, m);
@@ -145,7 +156,7 @@ TEST(FiniteStateInflow, DriveJacobianIsItsCentralDifferences) {
 // inflow_drive in (y, y', y'')) as by the local pass, for the synthetic model on the explicit path: two
 // routes to one derivative, within the central differences' error.
 TEST(FiniteStateInflow, DriveJacobianOfTheFiniteDifferencePathIsTheLocalPass) {
-  const test::Blade b = test::baseline();
+  const test::Blade b = offset_preconed_blade();
   const aero::FiniteStateInflow m = synthetic_model();
   const FlightState f = flight_with(b, m);
   model::StructuralOptions so;
